@@ -24,6 +24,9 @@ e_f: 0.0
 l_z: 0.3812
 b_q: 0.818
 h_q: 0.642
+# The published front inertias violate the triangle inequality: I_xf + I_zf = 0.4630 <
+# I_yf = 0.5026 kg m^2 (no rigid body has these moments). Kept as published, flagged here.
+accept_triangle_violation: true
 # Rider body (thesis Table 5-6), already merged into m_r and the rear inertias above.
 m_b: 65.0
 I_xb: 12.1787

@@ -1,0 +1,119 @@
+# Every study of the pipeline, as data (SPEC section 3, issue 3).
+# Grids are "start:stop:step" strings, both ends included.
+# Checked against workflow/schemas/config.schema.yaml before any job runs.
+
+# Every *.yaml file here is a vehicle; its file name (without .yaml) is its id.
+vehicles_dir: config/vehicles
+
+maps:
+  roll_deg: "0:30:0.5"          # thesis appendix B
+  radius_m: "5:300:5"
+  chart_speed_kmh: [0, 120]     # speed axis of the charts (the thesis plots km/h)
+  # Model options every study runs with (SPEC section 5); the `options` study adds the others.
+  geometry: thesis
+  equations: printed
+
+# Radii (m) at which a line's speed is read to decide whether it "moves up" or "down",
+# and the radii of the tau0 speeds in the vehicle comparison table.
+line_radii_m: [50, 150]
+comparison_radii_m: [10, 50, 150]
+
+# SPEC 3.1: every vehicle file, with rider and, where the file has a rider block (m_b), empty.
+comparison:
+  enabled: true
+  empty: true
+
+# SPEC 3.2 / thesis 4-3: one parameter at a time on the base vehicle.
+perturbation:
+  enabled: true
+  base: grand_king
+  parameters: [p, epsilon, a_n, r_f, r_r, m_f, m_r, C_lambda_f, C_lambda_r]
+  factors: [0.8, 1.2]
+  # Extra factors for single parameters: the thesis used x0.5 / x1.5 for the trail.
+  extra_factors:
+    a_n: [0.5, 1.5]
+
+# SPEC 3.3 / thesis 5-2: EV and hybrids built from the GTR by body edits.
+# x forward from the rear contact point, y to the right, z above the ground (m); masses kg.
+# The thesis states only the battery (4 kg each) and hub-motor (15.5 kg) masses; every other
+# number below is an assumption for a 125 cc scooter, with its rationale.
+powertrain:
+  enabled: true
+  base: gtr
+  bodies:
+    engine:
+      mass: 22.0     # assumption: air-cooled 125 cc scooter engine with CVT, dry, ~20-25 kg
+      x: 0.30        # assumption: swing-arm engine sits just ahead of the rear axle
+      y: 0.0
+      z: 0.30        # assumption: crankcase centre about 0.3 m above the ground
+    rear_rim:
+      mass: 3.0      # assumption: 10-inch steel scooter rim with brake drum, ~3 kg
+      x: 0.0
+      y: 0.0
+      z: 0.217       # at the rear axle (r_r of the GTR)
+    hub_motor:
+      mass: 15.5     # thesis 5-2
+      x: 0.0
+      y: 0.0
+      z: 0.217       # replaces the rim, so at the rear axle
+  battery_mass: 4.0  # thesis 5-2
+  positions:
+    engine_bay:      # the four EV batteries, 2 x 2 where the engine was
+      - {x: 0.25, y: -0.06, z: 0.27}
+      - {x: 0.25, y: 0.06, z: 0.27}
+      - {x: 0.35, y: -0.06, z: 0.33}
+      - {x: 0.35, y: 0.06, z: 0.33}
+    footboard:       # assumption: under the flat floor, ~0.75 m ahead of the rear contact, 0.25 m up
+      - {x: 0.72, y: -0.08, z: 0.25}
+      - {x: 0.72, y: 0.08, z: 0.25}
+    trunk:           # assumption: under-seat trunk behind the rider's hips, 0.35 m ahead, 0.62 m up
+      - {x: 0.35, y: -0.08, z: 0.62}
+      - {x: 0.35, y: 0.08, z: 0.62}
+  # assumption: the rim (3 kg at ~0.13 m) leaves and an outer-rotor hub motor (~7 kg rotor at
+  # ~0.11 m gyration radius) comes in: 0.2825 - 0.05 + 0.085 + stator/brake ~ 0.33 kg m^2
+  hub_motor_spin_inertia: 0.33
+  variants:
+    ev:
+      label: EV (four batteries in the engine bay, hub motor)
+      remove: [engine, rear_rim]
+      add: [hub_motor]
+      batteries: engine_bay
+    hybrid_a:
+      label: Hybrid A (hub motor, two batteries on the footboard)
+      remove: [rear_rim]
+      add: [hub_motor]
+      batteries: footboard
+    hybrid_b:
+      label: Hybrid B (hub motor, two batteries in the rear trunk)
+      remove: [rear_rim]
+      add: [hub_motor]
+      batteries: trunk
+
+# SPEC 3.4 / thesis 5-3: the rider's upper body rotates about the hip.
+posture:
+  enabled: true
+  base: grand_king
+  hip_x: 0.40             # assumption: hip joint 5 cm behind the rider CoM (b_b = 0.4493 m)
+  hip_z: 0.78             # assumption: hip joint ~ seat height of a 125 cc motorcycle
+  moving_fraction: 0.68   # head + trunk + arms share of body mass (Winter's segment tables)
+  speed_check: {roll_deg: 15, radius_m: 30}   # thesis Fig 5-15
+  variants:
+    forward_30: {label: "Rider leaning forward 30 deg", pitch_deg: 30, lean_deg: 0}
+    back_30: {label: "Rider leaning back 30 deg", pitch_deg: -30, lean_deg: 0}
+    lean_in_15: {label: "Rider leaning 15 deg into the turn", pitch_deg: 0, lean_deg: 15}
+    lean_out_15: {label: "Rider leaning 15 deg out of the turn", pitch_deg: 0, lean_deg: -15}
+
+# SPEC 3.5 / thesis 5-4: banked road (positive = toward the turn centre).
+camber:
+  enabled: true
+  base: grand_king
+  bank_deg: 10
+  sweep_deg: "-10:15:5"
+
+# SPEC section 5: the other model options, shown on these vehicles.
+options:
+  enabled: true
+  vehicles: [grand_king]
+  runs:
+    - {geometry: exact, equations: printed}
+    - {geometry: thesis, equations: appendix}

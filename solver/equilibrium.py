@@ -1,0 +1,162 @@
+"""Steady-turn equilibrium (3.26)-(3.33) and the steering torque (3.35)-(3.42), in vector form.
+
+The balances are written once as vectors about the turn centre C (forces, r x F, and the rate of
+change of angular momentum omega x (J omega) plus the wheels' spin momentum). With a flat road
+they expand term by term to the printed (3.27)-(3.33) and (3.36)-(3.42); the tests check this.
+For a road banked by gamma the turn is a rigid rotation about the vertical: in road axes the
+angular velocity is psi_n (0, tan gamma, 1) and gravity g (0, sin gamma, cos gamma), where psi_n
+is the yaw rate about the road normal (so V = psi_n R_c in the road plane).
+
+Everything inertial is proportional to psi_n^2 and every tyre force or moment is linear in
+(N_f, N_r, F_f, F_r, S_r), so for a given configuration the six balances are a linear system
+in y = (N_f, N_r, F_f, F_r, S_r, psi_n^2).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .tyre import pneumatic_trail
+
+G = 9.81
+Z = np.array([0.0, 0.0, 1.0])
+Y = np.array([0.0, 1.0, 0.0])
+X = np.array([1.0, 0.0, 0.0])
+UNKNOWNS = ("N_f", "N_r", "F_f", "F_r", "S_r", "s")
+
+
+@dataclass
+class Placed:
+    """The configuration placed about the turn centre, with per-unit-yaw-rate inertial terms."""
+
+    r_Pr: np.ndarray
+    r_Pf: np.ndarray
+    r_Q: np.ndarray
+    r_Gr: np.ndarray
+    r_Gf: np.ndarray
+    e_lon: np.ndarray          # front wheel heading in the road plane
+    e_lat: np.ndarray          # front wheel lateral direction in the road plane
+    omega: np.ndarray          # angular velocity per unit psi_n
+    gravity: np.ndarray        # g K
+    spin_r: np.ndarray         # rear wheel spin rate per unit psi_n (negative forward)
+    spin_f: np.ndarray
+
+
+def place(geom, radius, lam_f, lam_r, bank):
+    """Positions about C (3.19)-(3.25) and the kinematic rates (3.14)-(3.16), kappa = 0."""
+    n = radius.shape
+    r_Pr = np.stack([radius * np.sin(lam_r), -radius * np.cos(lam_r), np.zeros(n)], axis=-1)
+    e_lon = np.stack([np.cos(geom.Delta), np.sin(geom.Delta), np.zeros(n)], axis=-1)
+    e_lat = np.stack([-np.sin(geom.Delta), np.cos(geom.Delta), np.zeros(n)], axis=-1)
+    omega = np.stack([np.zeros(n), np.full(n, np.tan(bank)), np.ones(n)], axis=-1)
+    gravity = G * np.array([0.0, np.sin(bank), np.cos(bank)])
+    r_Pf = r_Pr + geom.P_f
+    in_plane_velocity_f = np.stack([-r_Pf[..., 1], r_Pf[..., 0], np.zeros(n)], axis=-1)
+    spin_f = -np.einsum("...i,...i", in_plane_velocity_f, e_lon) / geom.rolling_radius_f
+    spin_r = -radius * np.cos(lam_r) / geom.rolling_radius_r
+    return Placed(r_Pr=r_Pr, r_Pf=r_Pf, r_Q=r_Pr + geom.Q, r_Gr=r_Pr + geom.G_r,
+                  r_Gf=r_Pr + geom.G_f, e_lon=e_lon, e_lat=e_lat, omega=omega,
+                  gravity=np.broadcast_to(gravity, r_Pr.shape), spin_r=spin_r, spin_f=spin_f)
+
+
+def centripetal(omega, r):
+    """Acceleration per unit psi_n^2 of a point at r rotating with omega: w x (w x r)."""
+    return np.cross(omega, np.cross(omega, r))
+
+
+def body_rate_of_momentum(omega, J):
+    """omega x (J omega) per unit psi_n^2: the central part of dK/dt (2.47)-(2.50)."""
+    return np.cross(omega, np.einsum("...ij,...j->...i", J, omega))
+
+
+def front_inertial_moment(pl, geom, m_f, I_wf):
+    """The front assembly's dK/dt about C per unit psi_n^2, split (body, wheel spin)."""
+    body = (np.cross(pl.r_Gf, m_f * centripetal(pl.omega, pl.r_Gf))
+            + body_rate_of_momentum(pl.omega, geom.J_f))
+    spin = np.cross(pl.omega, I_wf * pl.spin_f[..., None] * geom.axle_f)
+    return body, spin
+
+
+def tyre_moment_coefficients(geom, phi, lam_f, lam_r, tf, tr):
+    """Coefficients of the tyre moments (2.25)-(2.29) per unit N and F."""
+    return {
+        "My_f": -tf["f_w"] * tf["radius"],               # M_yf = My_f N_f
+        "Mz_f_F": -pneumatic_trail(lam_f, tf),           # M_zf = Mz_f_F F_f + Mz_f_N N_f
+        "Mz_f_N": -tf["M1"] * geom.beta,
+        "My_r": -tr["f_w"] * tr["radius"],
+        "Mz_r_F": -pneumatic_trail(lam_r, tr),
+        "Mz_r_N": -tr["M1"] * phi,
+    }
+
+
+def balance_system(vehicle, geom, pl, phi, lam_f, lam_r, tf, tr):
+    """A y = b: three forces (3.27)-(3.29) and three moments about C (3.31)-(3.33)."""
+    v = vehicle.params
+    m_r, m_f, mu_f = vehicle.rear.mass, v["m_f"], v["mu_f"]
+    k = tyre_moment_coefficients(geom, phi, lam_f, lam_r, tf, tr)
+    one = np.ones(phi.shape)[..., None]
+    front_N = Z * one + mu_f * pl.e_lon                    # N_f k + S_f e_lon, S_f = mu_f N_f
+    columns_force = [front_N, Z * one, pl.e_lat, Y * one, X * one]
+    columns_moment = [
+        np.cross(pl.r_Pf, front_N) + k["My_f"] * pl.e_lat + k["Mz_f_N"][..., None] * Z,
+        np.cross(pl.r_Pr, Z * one) + k["My_r"] * Y + k["Mz_r_N"][..., None] * Z,
+        np.cross(pl.r_Pf, pl.e_lat) + k["Mz_f_F"][..., None] * Z,
+        np.cross(pl.r_Pr, Y * one) + k["Mz_r_F"][..., None] * Z,
+        np.cross(pl.r_Pr, X * one),
+    ]
+    acc = m_r * centripetal(pl.omega, pl.r_Gr) + m_f * centripetal(pl.omega, pl.r_Gf)
+    front_body, front_spin = front_inertial_moment(pl, geom, m_f, v["I_wf"])
+    rear = (np.cross(pl.r_Gr, m_r * centripetal(pl.omega, pl.r_Gr))
+            + body_rate_of_momentum(pl.omega, geom.J_r)
+            + np.cross(pl.omega, v["I_wr"] * pl.spin_r[..., None] * geom.axle_r))
+    columns_force.append(-acc)
+    columns_moment.append(-(rear + front_body + front_spin))
+    A = np.concatenate([np.stack(columns_force, axis=-1), np.stack(columns_moment, axis=-1)],
+                       axis=-2)
+    weight = (m_r + m_f) * pl.gravity
+    weight_moment = np.cross(pl.r_Gr, m_r * pl.gravity) + np.cross(pl.r_Gf, m_f * pl.gravity)
+    b = -np.concatenate([weight, weight_moment], axis=-1)
+    return A, b
+
+
+def solve_balance(A, b):
+    """The six unknowns y (n, 6); rows with a singular system come back NaN."""
+    y = np.full(b.shape, np.nan)
+    ok = np.isfinite(A).all(axis=(-1, -2)) & np.isfinite(b).all(axis=-1)
+    if ok.any():
+        det = np.linalg.det(A[ok])
+        good = np.flatnonzero(ok)[np.abs(det) > 1e-300]
+        if good.size:
+            y[good] = np.linalg.solve(A[good], b[good][..., None])[..., 0]
+    return y
+
+
+def steering_torque_parts(vehicle, geom, pl, forces, s, lam_f, tf, flip_tyre_moment=False):
+    """The seven parts of tau (3.36)-(3.42): u_zf . M_tau, with moments taken about Q."""
+    v = vehicle.params
+    u = geom.steer_axis
+    m_f = v["m_f"]
+    N_f, F_f = forces["N_f"], forces["F_f"]
+    S_f = v["mu_f"] * N_f
+    arm_G = pl.r_Gf - pl.r_Q
+    arm_P = pl.r_Pf - pl.r_Q
+    M_yf = -tf["f_w"] * tf["radius"] * N_f                                      # (2.25)
+    M_zf = -pneumatic_trail(lam_f, tf) * F_f - tf["M1"] * geom.beta * N_f       # (2.27)
+    dot = lambda a, b: np.einsum("...i,...i", a, b)  # noqa: E731
+    s_ = s[..., None]
+    inertial = (np.cross(arm_G, m_f * s_ * centripetal(pl.omega, pl.r_Gf))
+                + s_ * body_rate_of_momentum(pl.omega, geom.J_f))
+    spin = s_ * np.cross(pl.omega, v["I_wf"] * pl.spin_f[..., None] * geom.axle_f)
+    tyre_moment = -dot(u, M_yf[..., None] * pl.e_lat + M_zf[..., None] * Z)
+    parts = {
+        "gravity": -dot(u, np.cross(arm_G, m_f * pl.gravity)),                 # (3.36)
+        "centripetal": dot(u, inertial),                                       # (3.37)
+        "normal": -dot(u, np.cross(arm_P, N_f[..., None] * Z)),                # (3.38)
+        "lateral": -dot(u, np.cross(arm_P, F_f[..., None] * pl.e_lat)),       # (3.39)
+        "longitudinal": -dot(u, np.cross(arm_P, S_f[..., None] * pl.e_lon)),  # (3.40)
+        "tyre_moment": -tyre_moment if flip_tyre_moment else tyre_moment,      # (3.41)
+        "gyroscopic": dot(u, spin),                                            # (3.42)
+    }
+    return parts

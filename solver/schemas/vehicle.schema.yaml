@@ -1,0 +1,78 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: vehicle
+description: >-
+  One vehicle of the steady-cornering model, keys = the thesis symbols (SI units, angles in
+  degrees). The rider block (m_b ... l_b) is optional; when present the rider is already included
+  in m_r and the rear inertias, as in the thesis tables.
+type: object
+additionalProperties: false
+required: [name, m_f, m_r, I_xf, I_yf, I_zf, I_xr, I_yr, I_zr, I_xzr, I_wf, I_wr, p, a_n,
+           epsilon_deg, r_f, r_r, rho_f, rho_r, b_r, h_r, e_f, l_z, b_q, h_q]
+$defs:
+  positive: {type: number, exclusiveMinimum: 0}
+  nonnegative: {type: number, minimum: 0}
+  any: {type: number}
+properties:
+  name: {type: string, minLength: 1, description: "a non-empty display name"}
+  m_f: {$ref: "#/$defs/positive", description: "front assembly mass (kg), > 0"}
+  m_r: {$ref: "#/$defs/positive", description: "rear assembly mass incl. rider (kg), > 0"}
+  I_xf: {$ref: "#/$defs/positive", description: "front inertia about x_f (kg m^2), > 0"}
+  I_yf: {$ref: "#/$defs/positive", description: "front inertia about y_f (kg m^2), > 0"}
+  I_zf: {$ref: "#/$defs/positive", description: "front inertia about the steering axis (kg m^2), > 0"}
+  I_xzf: {$ref: "#/$defs/any", description: "front product of inertia, +integral x_f z_f dm (kg m^2); default 0"}
+  I_xr: {$ref: "#/$defs/positive", description: "rear roll inertia (kg m^2), > 0"}
+  I_yr: {$ref: "#/$defs/positive", description: "rear pitch inertia (kg m^2), > 0"}
+  I_zr: {$ref: "#/$defs/positive", description: "rear yaw inertia (kg m^2), > 0"}
+  I_xzr: {$ref: "#/$defs/any", description: "rear product of inertia, +integral x z dm, z down (kg m^2)"}
+  I_wf: {$ref: "#/$defs/nonnegative", description: "front wheel spin inertia (kg m^2), >= 0"}
+  I_wr: {$ref: "#/$defs/nonnegative", description: "rear wheel spin inertia (kg m^2), >= 0"}
+  p: {$ref: "#/$defs/positive", description: "wheelbase (m), > 0"}
+  a_n: {type: number, minimum: -0.5, maximum: 0.5, description: "normal trail (m), between -0.5 and 0.5"}
+  epsilon_deg: {type: number, minimum: 0, exclusiveMaximum: 90, description: "caster angle (deg), 0 <= caster < 90"}
+  r_f: {$ref: "#/$defs/positive", description: "front wheel radius (m), > 0"}
+  r_r: {$ref: "#/$defs/positive", description: "rear wheel radius (m), > 0"}
+  rho_f: {$ref: "#/$defs/positive", description: "front torus centre-line radius (m), 0 < rho_f <= r_f"}
+  rho_r: {$ref: "#/$defs/positive", description: "rear torus centre-line radius (m), 0 < rho_r <= r_r"}
+  b_r: {$ref: "#/$defs/any", description: "rear centre of mass ahead of the rear contact (m)"}
+  h_r: {$ref: "#/$defs/positive", description: "rear centre-of-mass height (m), > 0"}
+  e_f: {$ref: "#/$defs/any", description: "front centre of mass ahead of the steering axis (m)"}
+  l_z: {$ref: "#/$defs/any", description: "front centre of mass below Q along the steering axis (m)"}
+  b_q: {$ref: "#/$defs/any", description: "point Q of the steering axis ahead of the rear contact (m)"}
+  h_q: {$ref: "#/$defs/positive", description: "height of Q (m), > 0"}
+  accept_triangle_violation: {type: boolean, description: "true to accept published front/rear inertias that violate the triangle inequality (a data defect, reported)"}
+  m_b: {$ref: "#/$defs/positive", description: "rider mass (kg), > 0"}
+  I_xb: {$ref: "#/$defs/positive", description: "rider roll inertia (kg m^2), > 0"}
+  I_yb: {$ref: "#/$defs/positive", description: "rider pitch inertia (kg m^2), > 0"}
+  I_zb: {$ref: "#/$defs/positive", description: "rider yaw inertia (kg m^2), > 0"}
+  b_b: {$ref: "#/$defs/any", description: "rider centre of mass ahead of the rear axle (m)"}
+  h_b: {$ref: "#/$defs/positive", description: "rider centre-of-mass height (m), > 0"}
+  l_b: {$ref: "#/$defs/any", description: "rider lateral offset, to the right (m)"}
+  d1_f: {$ref: "#/$defs/positive", description: "Magic Formula d1, front (1/rad), > 0"}
+  d1_r: {$ref: "#/$defs/positive", description: "Magic Formula d1, rear (1/rad), > 0"}
+  d2_f: {$ref: "#/$defs/positive", description: "Magic Formula d2, front (1/rad), > 0"}
+  d2_r: {$ref: "#/$defs/positive", description: "Magic Formula d2, rear (1/rad), > 0"}
+  d4_f: {$ref: "#/$defs/positive", description: "Magic Formula d4 (peak friction), front, > 0"}
+  d4_r: {$ref: "#/$defs/positive", description: "Magic Formula d4 (peak friction), rear, > 0"}
+  d5_f: {$ref: "#/$defs/nonnegative", description: "Magic Formula d5, front, >= 0"}
+  d5_r: {$ref: "#/$defs/nonnegative", description: "Magic Formula d5, rear, >= 0"}
+  d6_f: {$ref: "#/$defs/nonnegative", description: "Magic Formula d6, front, >= 0"}
+  d6_r: {$ref: "#/$defs/nonnegative", description: "Magic Formula d6, rear, >= 0"}
+  d7_f: {$ref: "#/$defs/nonnegative", description: "Magic Formula d7, front, >= 0"}
+  d7_r: {$ref: "#/$defs/nonnegative", description: "Magic Formula d7, rear, >= 0"}
+  C_f: {type: number, exclusiveMinimum: 1, exclusiveMaximum: 2, description: "Magic Formula shape factor C, front, 1 < C < 2"}
+  C_r: {type: number, exclusiveMinimum: 1, exclusiveMaximum: 2, description: "Magic Formula shape factor C, rear, 1 < C < 2"}
+  N0_f: {$ref: "#/$defs/positive", description: "nominal load of the front tyre (N), > 0"}
+  N0_r: {$ref: "#/$defs/positive", description: "nominal load of the rear tyre (N), > 0"}
+  C_phi_f: {$ref: "#/$defs/nonnegative", description: "front camber stiffness / cornering stiffness, >= 0"}
+  C_phi_r: {$ref: "#/$defs/nonnegative", description: "rear camber stiffness / cornering stiffness, >= 0"}
+  C_lambda_scale_f: {$ref: "#/$defs/positive", description: "factor on the front cornering stiffness, > 0"}
+  C_lambda_scale_r: {$ref: "#/$defs/positive", description: "factor on the rear cornering stiffness, > 0"}
+  t0_f: {$ref: "#/$defs/nonnegative", description: "front pneumatic trail at zero slip (m), >= 0"}
+  t0_r: {$ref: "#/$defs/nonnegative", description: "rear pneumatic trail at zero slip (m), >= 0"}
+  M1_f: {$ref: "#/$defs/nonnegative", description: "front twisting-torque coefficient M1/N (m/rad), >= 0"}
+  M1_r: {$ref: "#/$defs/nonnegative", description: "rear twisting-torque coefficient M1/N (m/rad), >= 0"}
+  lambda_max_f: {$ref: "#/$defs/positive", description: "front slip limit (rad), > 0"}
+  lambda_max_r: {$ref: "#/$defs/positive", description: "rear slip limit (rad), > 0"}
+  mu_f: {$ref: "#/$defs/nonnegative", description: "front rolling-resistance coefficient S_f/N_f, >= 0"}
+  f_w_f: {$ref: "#/$defs/nonnegative", description: "front rolling-resistance offset / radius, >= 0"}
+  f_w_r: {$ref: "#/$defs/nonnegative", description: "rear rolling-resistance offset / radius, >= 0"}

@@ -1,0 +1,165 @@
+"""From a solved system to reported states: validity, steering ratio, torque, region."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .equilibrium import steering_torque_parts
+from .solve import TOLERANCE, TORQUE_PARTS, Options, solve_states
+
+SCALAR_FIELDS = (
+    "roll_deg", "radius_m", "speed_kmh", "speed_mps", "yaw_rate", "steer_deg",
+    "kinematic_steer_deg", "front_camber_deg", "pitch_deg", "slip_front_deg", "slip_rear_deg",
+    "steering_ratio", "steering_torque", *(f"tau_{p}" for p in TORQUE_PARTS),
+    "N_f", "N_r", "F_f", "F_r", "S_f", "S_r", "valid", "invalid_reason", "converged",
+    "residual", "iterations", "region",
+)
+REASONS = ("no_solution", "wheel_lift", "tyre_saturated", "slip_front", "slip_rear")
+
+
+def steering_ratio(Delta, lam_f, lam_r):
+    """xi = R_O / R_C (3.34) with signed slips: sin(D + lf - lr) / (cos(D + lf) tan D)."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.sin(Delta + lam_f - lam_r) / (np.cos(Delta + lam_f) * np.tan(Delta))
+
+
+def scaled_balance_residual(vehicle, A, b, y):
+    """Largest residual of (3.27)-(3.33): forces over m g, moments over m g p."""
+    weight = (vehicle.rear.mass + vehicle.params["m_f"]) * 9.81
+    r = np.einsum("...ij,...j->...i", A, y) - b
+    scale = np.array([1, 1, 1, 1 / vehicle.params["p"], 1 / vehicle.params["p"],
+                      1 / vehicle.params["p"]]) / weight
+    return np.max(np.abs(r * scale), axis=-1)
+
+
+def region_labels(valid, roll_deg, phi10_deg, delta, tau, xi):
+    """Regions of the characteristic chart (SPEC section 3): I, II, III, IV, I', I''."""
+    labels = np.full(valid.shape, "IV", dtype=object)
+    inside = valid & (roll_deg <= phi10_deg + 1e-9)
+    positive = inside & (delta > 0)
+    labels[positive & (xi >= 1) & (tau < 0)] = "I"
+    labels[positive & (xi >= 1) & (tau >= 0)] = "II"
+    labels[positive & (xi < 1)] = "I'"
+    labels[inside & (delta <= 0) & (tau > 0)] = "III"
+    labels[inside & (delta <= 0) & (tau <= 0)] = "I''"
+    return labels
+
+
+@dataclass
+class States:
+    """Solved states: every scalar field as an array of the inputs' shape."""
+
+    shape: tuple
+    fields: dict
+    points: dict
+
+    def __getitem__(self, key):
+        return self.fields[key].reshape(self.shape)
+
+    def table(self):
+        """Flat arrays keyed by SCALAR_FIELDS (C order of the inputs)."""
+        return {k: self.fields[k] for k in SCALAR_FIELDS}
+
+    def record(self, i=0):
+        """One state as plain Python values, with points and torque parts."""
+        out = {}
+        for k in SCALAR_FIELDS:
+            value = self.fields[k][i]
+            out[k] = value.item() if hasattr(value, "item") else value
+        out["torque_parts"] = {p: out[f"tau_{p}"] for p in TORQUE_PARTS}
+        out["forces"] = {k: out[k] for k in ("N_f", "N_r", "F_f", "F_r", "S_f", "S_r")}
+        out["points"] = {k: [float(c) for c in v[i]] for k, v in self.points.items()}
+        return out
+
+
+def solve(vehicle, *, roll_deg=None, radius_m=None, steer_deg=None, speed_kmh=None,
+          bank_deg=0.0, geometry="thesis", equations="printed", tyres="magic_formula",
+          tol=TOLERANCE, phi10_deg=None) -> States:
+    """Solve steady turns for arrays of inputs (one of three input pairs)."""
+    options = Options(np.radians(bank_deg), geometry, equations, tyres)
+    shape, st, problem = solve_states(vehicle, roll_deg=roll_deg, radius_m=radius_m,
+                                      steer_deg=steer_deg, speed_kmh=speed_kmh,
+                                      options=options, tol=tol)
+    fields, points = _report(vehicle, st, problem, options, tol)
+    if phi10_deg is None:
+        phi10_deg = phi10(vehicle, bank_deg=bank_deg, geometry=geometry, equations=equations,
+                          tyres=tyres, tol=tol)
+    fields["region"] = region_labels(fields["valid"], fields["roll_deg"], phi10_deg,
+                                     fields["steer_deg"], fields["steering_torque"],
+                                     fields["steering_ratio"])
+    return States(shape=shape, fields=fields, points=points)
+
+
+def _report(vehicle, st, problem, options, tol):
+    geom, pl = st["geom"], st["pl"]
+    s = st["s"]
+    with np.errstate(invalid="ignore"):
+        yaw_n = np.sqrt(s)
+    forces = {k: st[k] for k in ("N_f", "N_r", "F_f", "F_r", "S_r")}
+    parts = steering_torque_parts(vehicle, geom, pl, forces, s, st["lam_f"], problem.tf,
+                                  flip_tyre_moment=options.equations == "appendix")
+    torque = sum(parts[p] for p in TORQUE_PARTS)
+    residual = np.maximum(np.max(np.abs(st["residual_vector"]), axis=-1),
+                          scaled_balance_residual(vehicle, st["A"], st["b"], st["y"]))
+    converged = st["converged"] & np.isfinite(residual) & (residual <= tol) & (s >= 0)
+    speed = yaw_n * st["radius"]
+    reason = np.full(s.shape, "", dtype=object)
+    checks = (
+        ("slip_rear", np.abs(st["lam_r"]) > problem.tr["lambda_max"]),
+        ("slip_front", np.abs(st["lam_f"]) > problem.tf["lambda_max"]),
+        ("tyre_saturated", _saturated(st, problem)),
+        ("wheel_lift", ~((st["N_f"] < 0) & (st["N_r"] < 0))),
+        ("no_solution", ~converged),
+    )
+    for name, flag in checks:        # later checks take precedence
+        reason[flag] = name
+    valid = reason == ""
+    fields = {
+        "roll_deg": np.degrees(st["phi"]), "radius_m": st["radius"],
+        "speed_kmh": speed * 3.6, "speed_mps": speed, "yaw_rate": yaw_n,
+        "steer_deg": np.degrees(st["delta"]), "kinematic_steer_deg": np.degrees(geom.Delta),
+        "front_camber_deg": np.degrees(geom.beta), "pitch_deg": np.degrees(geom.pitch),
+        "slip_front_deg": np.degrees(np.abs(st["lam_f"])),
+        "slip_rear_deg": np.degrees(np.abs(st["lam_r"])),
+        "steering_ratio": steering_ratio(geom.Delta, st["lam_f"], st["lam_r"]),
+        "steering_torque": torque, **{f"tau_{p}": parts[p] for p in TORQUE_PARTS},
+        "N_f": st["N_f"], "N_r": st["N_r"], "F_f": st["F_f"], "F_r": st["F_r"],
+        "S_f": st["S_f"], "S_r": st["S_r"], "valid": valid, "invalid_reason": reason,
+        "converged": converged, "residual": residual, "iterations": st["iterations"],
+    }
+    points = {"P_r": pl.r_Pr, "P_f": pl.r_Pf, "Q": pl.r_Q, "G_r": pl.r_Gr, "G_f": pl.r_Gf}
+    return fields, points
+
+
+def _saturated(st, problem):
+    """Past the Magic-Formula peak (C arctan|x| > pi/2) or no peak force left (D imaginary)."""
+    if problem.options.tyres == "rigid":
+        return np.zeros(st["s"].shape, bool)
+    flags = []
+    for arg, D, tyre in ((st["arg_f"], st["D_f"], problem.tf), (st["arg_r"], st["D_r"],
+                                                                 problem.tr)):
+        with np.errstate(invalid="ignore"):
+            flags.append(~np.isfinite(D) | (tyre["C"] * np.arctan(np.abs(arg)) > np.pi / 2))
+    return flags[0] | flags[1]
+
+
+def phi10(vehicle, *, radius_m=10.0, bank_deg=0.0, geometry="thesis", equations="printed",
+          tyres="magic_formula", tol=TOLERANCE, max_roll_deg=60.0, resolution_deg=1e-3):
+    """The largest valid roll at R_c = 10 m (deg): the phi10 line of the characteristic chart."""
+    kwargs = dict(bank_deg=bank_deg, geometry=geometry, equations=equations, tyres=tyres,
+                  tol=tol, phi10_deg=np.inf)
+    scan = np.arange(0.0, max_roll_deg + 1e-9, 0.5)
+    valid = solve(vehicle, roll_deg=scan, radius_m=radius_m, **kwargs).fields["valid"]
+    if valid.all():
+        return float(max_roll_deg)
+    first_bad = int(np.argmin(valid))
+    if first_bad == 0:
+        return float("nan")
+    lo, hi = scan[first_bad - 1], scan[first_bad]
+    while hi - lo > resolution_deg:
+        mid = 0.5 * (lo + hi)
+        ok = solve(vehicle, roll_deg=mid, radius_m=radius_m, **kwargs).fields["valid"][0]
+        lo, hi = (mid, hi) if ok else (lo, mid)
+    return float(lo)

@@ -1,0 +1,56 @@
+"""Tyre model: Magic Formula lateral force with camber (2.30)-(2.38) and the tyre moments.
+
+Loads are positive here (F_z = -N); slip ``alpha`` = -lambda, positive toward the turn centre.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def cornering_stiffness(Fz, tyre):
+    """C_lambda0 = d1 N0 + d2 (N - N0) (2.38), times the study's stiffness factor."""
+    return tyre["scale"] * (tyre["d1"] * tyre["N0"] + tyre["d2"] * (Fz - tyre["N0"]))
+
+
+def peak_force(Fz, gamma, tyre):
+    """D0 = d4 F_z / (1 + d7 gamma^2) (2.32)."""
+    return tyre["d4"] * Fz / (1 + tyre["d7"] * gamma**2)
+
+
+def magic_formula(alpha, gamma, Fz, Fx, tyre):
+    """Lateral force F_y and the Magic-Formula argument B (alpha_eq + S_H), (2.30)-(2.37).
+
+    Returns (F_y, x, D) where x is the argument of arctan; C arctan|x| > pi/2 means the
+    slip is past the force peak (the tyre saturates).
+    """
+    C = tyre["C"]
+    C_l0 = cornering_stiffness(Fz, tyre)
+    C_l = C_l0 / (1 + tyre["d5"] * gamma**2)                              # (2.37)
+    C_phi = tyre["C_phi"] * C_l0 / tyre["scale"] / (1 + tyre["d5"] * gamma**2)
+    D0 = peak_force(Fz, gamma, tyre)
+    with np.errstate(invalid="ignore"):
+        D = np.sqrt(D0**2 - Fx**2)                                        # (2.33)
+    S_V = tyre["d6"] * Fz * gamma * D / D0                                # (2.36)
+    S_H = C_phi * gamma / C_l - S_V / C_l                                 # (2.35)
+    B = C_l / (C * D)                                                     # (2.34)
+    camber_shift = C_phi * gamma / C_l
+    alpha_eq = (D0 / D) * (alpha + camber_shift) - camber_shift           # (2.31)
+    x = B * (alpha_eq + S_H)
+    return D * np.sin(C * np.arctan(x)) + S_V, x, D                       # (2.30)
+
+
+def pneumatic_trail(slip, tyre):
+    """t_p = t0 (1 - |lambda| / lambda_max) (2.28)."""
+    return tyre["t0"] * (1 - np.abs(slip) / tyre["lambda_max"])
+
+
+def tyre_parameters(vehicle, wheel):
+    """The Magic-Formula and moment coefficients of one wheel ('f' or 'r')."""
+    p = vehicle.params
+    keys = ("d1", "d2", "d4", "d5", "d6", "d7", "C", "N0", "C_phi", "t0", "M1", "lambda_max")
+    tyre = {k: float(p[f"{k}_{wheel}"]) for k in keys}
+    tyre["scale"] = float(p[f"C_lambda_scale_{wheel}"])
+    tyre["f_w"] = float(p[f"f_w_{wheel}"])
+    tyre["radius"] = float(p[f"r_{wheel}"])
+    return tyre

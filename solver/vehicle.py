@@ -1,0 +1,210 @@
+"""Vehicles as data: one flat YAML mapping per vehicle, validated, with tyre defaults filled in."""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+
+import jsonschema
+import numpy as np
+import yaml
+
+from .bodies import Body, make_body, physical_problems, tensor_from_products
+from .errors import InputError
+
+SCHEMA_PATH = Path(__file__).with_name("schemas") / "vehicle.schema.yaml"
+RIDER_KEYS = ("m_b", "I_xb", "I_yb", "I_zb", "b_b", "h_b", "l_b")
+VEHICLE_ID = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_.-]*$")
+
+# Thesis Table 2-1 and chapter 2; N0, mu_f and f_w are not stated by the thesis (SPEC section 2):
+# N0 is calibrated once on Grand King's phi10 (see docs and the report), mu_f and f_w are
+# typical motorcycle-tyre rolling-resistance values.
+TYRE_DEFAULTS = {
+    "d1_f": 14.0, "d1_r": 13.0, "d2_f": 9.0, "d2_r": 4.0,
+    "d4_f": 1.2, "d4_r": 1.2, "d5_f": 0.15, "d5_r": 0.4,
+    "d6_f": 0.1, "d6_r": 0.1, "d7_f": 0.15, "d7_r": 0.15,
+    "C_f": 1.6, "C_r": 1.6,
+    "N0_f": 100.0, "N0_r": 100.0,
+    "C_phi_f": 0.043, "C_phi_r": 0.04,
+    "C_lambda_scale_f": 1.0, "C_lambda_scale_r": 1.0,
+    "t0_f": 0.010, "t0_r": 0.009,
+    "M1_f": 0.024, "M1_r": 0.028,
+    "lambda_max_f": 0.10, "lambda_max_r": 0.075,
+    "mu_f": 0.015, "f_w_f": 0.015, "f_w_r": 0.015,
+}
+OTHER_DEFAULTS = {"I_xzf": 0.0, "accept_triangle_violation": False}
+
+
+@dataclass(frozen=True)
+class Vehicle:
+    """A validated vehicle: its flat parameters plus, for derived variants, an edited rear body."""
+
+    params: dict
+    source: str = "<memory>"
+    rear_override: Body | None = None
+    rider_override: Body | None = field(default=None)
+    has_rider_override: bool = False
+
+    @property
+    def name(self) -> str:
+        return str(self.params["name"])
+
+    def __getitem__(self, key):
+        return self.params[key]
+
+    @property
+    def rear(self) -> Body:
+        """Rear assembly (frame, engine, rider as tabled, rear wheel) as one body."""
+        if self.rear_override is not None:
+            return self.rear_override
+        p = self.params
+        tensor = tensor_from_products(p["I_xr"], p["I_yr"], p["I_zr"], pxz=p["I_xzr"])
+        return make_body(p["m_r"], p["b_r"], 0.0, p["h_r"], tensor, name="rear assembly")
+
+    @property
+    def rider(self) -> Body | None:
+        """The rider body of the rider block (Table 5-6), or None when the file has none."""
+        if self.has_rider_override:
+            return self.rider_override
+        p = self.params
+        if "m_b" not in p:
+            return None
+        return make_body(p["m_b"], p["b_b"], p["l_b"], p["h_b"],
+                         [p["I_xb"], p["I_yb"], p["I_zb"]], name="rider")
+
+    def with_params(self, **changes) -> Vehicle:
+        return replace(self, params={**self.params, **changes})
+
+    def with_rear(self, rear: Body, rider: Body | None) -> Vehicle:
+        return replace(self, rear_override=rear, rider_override=rider, has_rider_override=True)
+
+    def front_tensor(self) -> np.ndarray:
+        p = self.params
+        return tensor_from_products(p["I_xf"], p["I_yf"], p["I_zf"], pxz=p["I_xzf"])
+
+
+def _schema():
+    with open(SCHEMA_PATH, encoding="utf-8") as handle:
+        return yaml.safe_load(handle)
+
+
+def _expected(schema, key):
+    prop = schema["properties"].get(key, {})
+    return prop.get("description", "a value allowed by the vehicle schema")
+
+
+def resolve_vehicle_path(spec, search_dirs=None) -> Path:
+    """A vehicle id under config/vehicles/ (cwd first, then the repository) or a YAML path."""
+    text = str(spec)
+    candidate = Path(text)
+    if candidate.suffix in (".yaml", ".yml") or candidate.exists():
+        if not candidate.is_file():
+            raise InputError(f"{text}: vehicle file not found")
+        return candidate
+    if not VEHICLE_ID.match(text):
+        raise InputError(f"vehicle id {text!r}: expected letters, digits, '_', '-' or '.' only")
+    dirs = search_dirs or [Path.cwd() / "config" / "vehicles",
+                           Path(__file__).resolve().parents[1] / "config" / "vehicles"]
+    for folder in dirs:
+        path = Path(folder) / f"{text}.yaml"
+        if path.is_file():
+            return path
+    known = sorted({p.stem for d in dirs if Path(d).is_dir() for p in Path(d).glob("*.yaml")})
+    raise InputError(f"vehicle {text!r}: no file {text}.yaml in config/vehicles/ "
+                     f"(known: {', '.join(known) or 'none'})")
+
+
+def load_vehicle(spec) -> Vehicle:
+    """Read, validate and complete one vehicle file (id or path)."""
+    path = resolve_vehicle_path(spec)
+    if not VEHICLE_ID.match(path.stem):
+        raise InputError(f"{path}: file id {path.stem!r} has characters unsafe in a path; "
+                         "expected letters, digits, '_', '-' or '.' only")
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise InputError(f"{path}: cannot read ({exc.strerror})") from None
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+        raise InputError(f"{path}: YAML syntax error{where}: {problem}") from None
+    return vehicle_from_mapping(data, source=str(path))
+
+
+def vehicle_from_mapping(data, source="<memory>") -> Vehicle:
+    """Validate a mapping of thesis symbols and return a Vehicle with defaults filled in."""
+    if not isinstance(data, dict):
+        raise InputError(f"{source}: expected a mapping of thesis symbols to numbers, "
+                         f"got {type(data).__name__}")
+    schema = _schema()
+    for key, value in data.items():
+        if isinstance(value, float) and not math.isfinite(value):
+            raise InputError(f"{source}: key {key!r}: value {value} is not finite; "
+                             f"expected {_expected(schema, key)}")
+        if isinstance(value, bool) and key != "accept_triangle_violation":
+            raise InputError(f"{source}: key {key!r}: value {value!r} is a boolean; "
+                             f"expected {_expected(schema, key)}")
+    validator = jsonschema.Draft202012Validator(schema)
+    errors = sorted(validator.iter_errors(data), key=lambda e: (list(e.path), e.message))
+    if errors:
+        raise InputError(_schema_message(errors[0], source, schema))
+    params = {**TYRE_DEFAULTS, **OTHER_DEFAULTS, **data}
+    _check_consistency(params, source)
+    return Vehicle(params=params, source=source)
+
+
+def _schema_message(error, source, schema):
+    if error.validator == "additionalProperties":
+        allowed = set(schema["properties"])
+        unknown = sorted(set(error.instance) - allowed)
+        key = unknown[0] if unknown else "?"
+        close = [k for k in sorted(allowed) if k.lower() == key.lower()]
+        hint = f" (did you mean {close[0]!r}?)" if close else ""
+        return f"{source}: unknown key {key!r}{hint}; expected only the thesis symbols of the schema"
+    if error.validator == "required":
+        missing = error.message.split("'")[1] if "'" in error.message else error.message
+        return f"{source}: missing required key {missing!r}: {_expected(schema, missing)}"
+    key = error.path[0] if error.path else "?"
+    return (f"{source}: key {key!r}: value {error.instance!r} is not allowed; "
+            f"expected {_expected(schema, key)}")
+
+
+def _check_consistency(p, source):
+    """Checks that span several keys, which the schema cannot express."""
+    for wheel in ("f", "r"):
+        if p[f"rho_{wheel}"] > p[f"r_{wheel}"]:
+            raise InputError(
+                f"{source}: key 'rho_{wheel}': value {p[f'rho_{wheel}']} exceeds r_{wheel} = "
+                f"{p[f'r_{wheel}']} (negative crown radius); expected 0 < rho_{wheel} <= r_{wheel}")
+    present = [k for k in RIDER_KEYS if k in p]
+    if present and len(present) != len(RIDER_KEYS):
+        missing = [k for k in RIDER_KEYS if k not in p]
+        raise InputError(f"{source}: rider block incomplete: key {missing[0]!r} missing; "
+                         f"expected all of {', '.join(RIDER_KEYS)} or none")
+    front = make_body(p["m_f"], 0, 0, 1.0, tensor_from_products(
+        p["I_xf"], p["I_yf"], p["I_zf"], pxz=p["I_xzf"]))
+    rear = make_body(p["m_r"], 0, 0, p["h_r"], tensor_from_products(
+        p["I_xr"], p["I_yr"], p["I_zr"], pxz=p["I_xzr"]))
+    for label, keys, body in (("front", "I_xf, I_yf, I_zf, I_xzf", front),
+                              ("rear", "I_xr, I_yr, I_zr, I_xzr", rear)):
+        problems = [q for q in physical_problems(body) if "inertia" in q or "moments" in q]
+        if p["accept_triangle_violation"]:
+            problems = [q for q in problems if "triangle" not in q]
+        if problems:
+            raise InputError(f"{source}: keys {keys}: the {label} inertia is unphysical: "
+                             f"{problems[0]}; expected a positive-definite tensor obeying the "
+                             "triangle inequality")
+    if "m_b" in p:
+        rider = make_body(p["m_b"], 0, 0, p["h_b"], [p["I_xb"], p["I_yb"], p["I_zb"]])
+        problems = physical_problems(rider)
+        if problems:
+            raise InputError(f"{source}: keys I_xb, I_yb, I_zb: the rider body is unphysical: "
+                             f"{problems[0]}")
+        if p["m_b"] >= p["m_r"]:
+            raise InputError(f"{source}: key 'm_b': value {p['m_b']} is not below m_r = "
+                             f"{p['m_r']}; expected the rider to be part of the rear assembly")
