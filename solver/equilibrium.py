@@ -18,6 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .rotations import cross, dot
 from .tyre import pneumatic_trail
 
 G = 9.81
@@ -54,7 +55,7 @@ def place(geom, radius, lam_f, lam_r, bank):
     gravity = G * np.array([0.0, np.sin(bank), np.cos(bank)])
     r_Pf = r_Pr + geom.P_f
     in_plane_velocity_f = np.stack([-r_Pf[..., 1], r_Pf[..., 0], np.zeros(n)], axis=-1)
-    spin_f = -np.einsum("...i,...i", in_plane_velocity_f, e_lon) / geom.rolling_radius_f
+    spin_f = -dot(in_plane_velocity_f, e_lon) / geom.rolling_radius_f
     spin_r = -radius * np.cos(lam_r) / geom.rolling_radius_r
     return Placed(r_Pr=r_Pr, r_Pf=r_Pf, r_Q=r_Pr + geom.Q, r_Gr=r_Pr + geom.G_r,
                   r_Gf=r_Pr + geom.G_f, e_lon=e_lon, e_lat=e_lat, omega=omega,
@@ -63,19 +64,19 @@ def place(geom, radius, lam_f, lam_r, bank):
 
 def centripetal(omega, r):
     """Acceleration per unit psi_n^2 of a point at r rotating with omega: w x (w x r)."""
-    return np.cross(omega, np.cross(omega, r))
+    return cross(omega, cross(omega, r))
 
 
 def body_rate_of_momentum(omega, J):
     """omega x (J omega) per unit psi_n^2: the central part of dK/dt (2.47)-(2.50)."""
-    return np.cross(omega, np.einsum("...ij,...j->...i", J, omega))
+    return cross(omega, (J @ omega[..., None])[..., 0])
 
 
 def front_inertial_moment(pl, geom, m_f, I_wf):
     """The front assembly's dK/dt about C per unit psi_n^2, split (body, wheel spin)."""
-    body = (np.cross(pl.r_Gf, m_f * centripetal(pl.omega, pl.r_Gf))
+    body = (cross(pl.r_Gf, m_f * centripetal(pl.omega, pl.r_Gf))
             + body_rate_of_momentum(pl.omega, geom.J_f))
-    spin = np.cross(pl.omega, I_wf * pl.spin_f[..., None] * geom.axle_f)
+    spin = cross(pl.omega, I_wf * pl.spin_f[..., None] * geom.axle_f)
     return body, spin
 
 
@@ -100,36 +101,53 @@ def balance_system(vehicle, geom, pl, phi, lam_f, lam_r, tf, tr):
     front_N = Z * one + mu_f * pl.e_lon                    # N_f k + S_f e_lon, S_f = mu_f N_f
     columns_force = [front_N, Z * one, pl.e_lat, Y * one, X * one]
     columns_moment = [
-        np.cross(pl.r_Pf, front_N) + k["My_f"] * pl.e_lat + k["Mz_f_N"][..., None] * Z,
-        np.cross(pl.r_Pr, Z * one) + k["My_r"] * Y + k["Mz_r_N"][..., None] * Z,
-        np.cross(pl.r_Pf, pl.e_lat) + k["Mz_f_F"][..., None] * Z,
-        np.cross(pl.r_Pr, Y * one) + k["Mz_r_F"][..., None] * Z,
-        np.cross(pl.r_Pr, X * one),
+        cross(pl.r_Pf, front_N) + k["My_f"] * pl.e_lat + k["Mz_f_N"][..., None] * Z,
+        cross(pl.r_Pr, Z * one) + k["My_r"] * Y + k["Mz_r_N"][..., None] * Z,
+        cross(pl.r_Pf, pl.e_lat) + k["Mz_f_F"][..., None] * Z,
+        cross(pl.r_Pr, Y * one) + k["Mz_r_F"][..., None] * Z,
+        cross(pl.r_Pr, X * one),
     ]
     acc = m_r * centripetal(pl.omega, pl.r_Gr) + m_f * centripetal(pl.omega, pl.r_Gf)
     front_body, front_spin = front_inertial_moment(pl, geom, m_f, v["I_wf"])
-    rear = (np.cross(pl.r_Gr, m_r * centripetal(pl.omega, pl.r_Gr))
+    rear = (cross(pl.r_Gr, m_r * centripetal(pl.omega, pl.r_Gr))
             + body_rate_of_momentum(pl.omega, geom.J_r)
-            + np.cross(pl.omega, v["I_wr"] * pl.spin_r[..., None] * geom.axle_r))
+            + cross(pl.omega, v["I_wr"] * pl.spin_r[..., None] * geom.axle_r))
     columns_force.append(-acc)
     columns_moment.append(-(rear + front_body + front_spin))
     A = np.concatenate([np.stack(columns_force, axis=-1), np.stack(columns_moment, axis=-1)],
                        axis=-2)
     weight = (m_r + m_f) * pl.gravity
-    weight_moment = np.cross(pl.r_Gr, m_r * pl.gravity) + np.cross(pl.r_Gf, m_f * pl.gravity)
+    weight_moment = cross(pl.r_Gr, m_r * pl.gravity) + cross(pl.r_Gf, m_f * pl.gravity)
     b = -np.concatenate([weight, weight_moment], axis=-1)
     return A, b
 
 
 def solve_balance(A, b):
-    """The six unknowns y (n, 6); rows with a singular system come back NaN."""
-    y = np.full(b.shape, np.nan)
-    ok = np.isfinite(A).all(axis=(-1, -2)) & np.isfinite(b).all(axis=-1)
-    if ok.any():
-        det = np.linalg.det(A[ok])
-        good = np.flatnonzero(ok)[np.abs(det) > 1e-300]
-        if good.size:
-            y[good] = np.linalg.solve(A[good], b[good][..., None])[..., 0]
+    """The six unknowns y (n, 6); rows with a singular system come back NaN.
+
+    The force rows have unit coefficients on N_r (Z), F_r (Y) and S_r (X), so those three are
+    eliminated exactly and the moments leave a 3x3 system in (N_f, F_f, psi_n^2), solved by
+    Cramer's rule: much cheaper over a batch than one LAPACK call per state.
+    """
+    f, m = A[:, :3, :], A[:, 3:, :]
+    bf, bm = b[:, :3], b[:, 3:]
+    # columns of the rear unknowns: N_r -> index 1 (Z row), F_r -> 3 (Y row), S_r -> 4 (X row)
+    rear = {1: 2, 3: 1, 4: 0}
+    keep = (0, 2, 5)
+    reduced = [m[:, :, j] - sum(m[:, :, c] * f[:, row, j, None] for c, row in rear.items())
+               for j in keep]
+    rhs = bm - sum(m[:, :, c] * bf[:, row, None] for c, row in rear.items())
+    c0, c1, c2 = reduced
+    with np.errstate(divide="ignore", invalid="ignore"):
+        det = dot(c0, cross(c1, c2))
+        solution = [dot(rhs, cross(c1, c2)) / det, dot(c0, cross(rhs, c2)) / det,
+                    dot(c0, cross(c1, rhs)) / det]
+    y = np.empty(b.shape)
+    for j, value in zip(keep, solution, strict=True):
+        y[:, j] = value
+    for c, row in rear.items():
+        y[:, c] = bf[:, row] - sum(f[:, row, j] * y[:, j] for j in keep)
+    y[~np.isfinite(y).all(axis=1)] = np.nan
     return y
 
 
@@ -144,18 +162,17 @@ def steering_torque_parts(vehicle, geom, pl, forces, s, lam_f, tf, flip_tyre_mom
     arm_P = pl.r_Pf - pl.r_Q
     M_yf = -tf["f_w"] * tf["radius"] * N_f                                      # (2.25)
     M_zf = -pneumatic_trail(lam_f, tf) * F_f - tf["M1"] * geom.beta * N_f       # (2.27)
-    dot = lambda a, b: np.einsum("...i,...i", a, b)  # noqa: E731
     s_ = s[..., None]
-    inertial = (np.cross(arm_G, m_f * s_ * centripetal(pl.omega, pl.r_Gf))
+    inertial = (cross(arm_G, m_f * s_ * centripetal(pl.omega, pl.r_Gf))
                 + s_ * body_rate_of_momentum(pl.omega, geom.J_f))
-    spin = s_ * np.cross(pl.omega, v["I_wf"] * pl.spin_f[..., None] * geom.axle_f)
+    spin = s_ * cross(pl.omega, v["I_wf"] * pl.spin_f[..., None] * geom.axle_f)
     tyre_moment = -dot(u, M_yf[..., None] * pl.e_lat + M_zf[..., None] * Z)
     parts = {
-        "gravity": -dot(u, np.cross(arm_G, m_f * pl.gravity)),                 # (3.36)
+        "gravity": -dot(u, cross(arm_G, m_f * pl.gravity)),                 # (3.36)
         "centripetal": dot(u, inertial),                                       # (3.37)
-        "normal": -dot(u, np.cross(arm_P, N_f[..., None] * Z)),                # (3.38)
-        "lateral": -dot(u, np.cross(arm_P, F_f[..., None] * pl.e_lat)),       # (3.39)
-        "longitudinal": -dot(u, np.cross(arm_P, S_f[..., None] * pl.e_lon)),  # (3.40)
+        "normal": -dot(u, cross(arm_P, N_f[..., None] * Z)),                # (3.38)
+        "lateral": -dot(u, cross(arm_P, F_f[..., None] * pl.e_lat)),       # (3.39)
+        "longitudinal": -dot(u, cross(arm_P, S_f[..., None] * pl.e_lon)),  # (3.40)
         "tyre_moment": -tyre_moment if flip_tyre_moment else tyre_moment,      # (3.41)
         "gyroscopic": dot(u, spin),                                            # (3.42)
     }

@@ -33,9 +33,21 @@ def rot_z(angle):
 
 def apply(matrix, vector):
     """Rotate vectors (..., 3) by matrices (..., 3, 3)."""
-    return np.einsum("...ij,...j->...i", matrix, vector)
+    return (matrix @ np.asarray(vector)[..., None])[..., 0]
 
 
 def congruence(matrix, tensor):
     """Express a body tensor in the frame the rotation maps into: R J R^T."""
-    return np.einsum("...ij,...jk,...lk->...il", matrix, tensor, matrix)
+    return matrix @ tensor @ np.swapaxes(matrix, -1, -2)
+
+
+def cross(a, b):
+    """Cross product of (..., 3) arrays (np.cross is slow for many short vectors)."""
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
+    return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
+
+
+def dot(a, b):
+    """Dot product over the last axis."""
+    return (a * b).sum(axis=-1)

@@ -11,12 +11,12 @@ equations at the returned state.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
 
 from .equilibrium import G, balance_system, place, solve_balance, steering_torque_parts
-from .geometry import GEOMETRIES, steer_from_kinematic, vehicle_geometry
+from .geometry import GEOMETRIES, Geometry, steer_from_kinematic, vehicle_geometry
 from .tyre import magic_formula, tyre_parameters
 
 EQUATIONS = ("printed", "appendix")
@@ -51,6 +51,8 @@ class _Problem:
         self.vehicle, self.options, self.mode, self.fixed = vehicle, options, mode, fixed
         self.tf, self.tr = tyre_parameters(vehicle, "f"), tyre_parameters(vehicle, "r")
         self.p = vehicle.params["p"]
+        # leading unknowns that move the configuration (the rest leave the geometry as is)
+        self.n_geometric = {"roll_radius": 1, "roll_steer": 0, "speed_radius": 2}[mode]
 
     def unpack(self, x, idx):
         f = {k: v[idx] for k, v in self.fixed.items()}
@@ -62,10 +64,11 @@ class _Problem:
             phi, delta, radius = x[:, 0], x[:, 1], f["radius"]
         return phi, delta, radius, x[:, -2], x[:, -1]
 
-    def evaluate(self, x, idx):
-        """Residual vector (n, m) and the state it implies."""
+    def evaluate(self, x, idx, geom=None):
+        """Residual vector (n, m) and the state it implies (reusing `geom` when given)."""
         phi, delta, radius, lam_f, lam_r = self.unpack(x, idx)
-        geom = vehicle_geometry(self.vehicle, phi, delta, self.options.geometry)
+        if geom is None:
+            geom = vehicle_geometry(self.vehicle, phi, delta, self.options.geometry)
         pl = place(geom, radius, lam_f, lam_r, self.options.bank)
         A, b = balance_system(self.vehicle, geom, pl, phi, lam_f, lam_r, self.tf, self.tr)
         y = solve_balance(A, b)
@@ -90,54 +93,94 @@ class _Problem:
 
 
 def _newton(problem, x0, tol, max_iter):
-    """Vectorised damped Newton; returns x, converged flags and iteration counts."""
+    """Vectorised damped quasi-Newton (Broyden updates of a forward-difference Jacobian).
+
+    Returns x, converged flags and iteration counts. A row whose line search fails with an
+    updated Jacobian gets a fresh finite-difference one; failing with a fresh one, it stops
+    unconverged (reported as no solution).
+    """
     n, m = x0.shape
     x = x0.copy()
     converged = np.zeros(n, bool)
     iterations = np.zeros(n, int)
     active = np.arange(n)
-    h = 1e-7
     step_limit = np.array([0.2] * (m - 2) + [0.05, 0.05])
-    r, _ = problem.evaluate(x, active)
+    r, state = problem.evaluate(x, active)
+    geom = state["geom"]
     norm = np.max(np.abs(r), axis=1)
+    J = np.zeros((n, m, m))
+    fresh = np.ones(n, bool)          # needs a finite-difference Jacobian
     for _ in range(max_iter):
         done = np.isfinite(norm) & (norm <= tol)
         converged[active[done]] = True
         keep = ~done & np.isfinite(norm)
-        active, r, norm = active[keep], r[keep], norm[keep]
+        active, r, norm, J, fresh = active[keep], r[keep], norm[keep], J[keep], fresh[keep]
+        geom = _subset(geom, keep)
         if active.size == 0:
             break
         iterations[active] += 1
         xa = x[active]
-        J = np.empty((active.size, m, m))
-        for j in range(m):
-            xp = xa.copy()
-            xp[:, j] += h
-            J[:, :, j] = (problem.evaluate(xp, active)[0] - r) / h
-        bad = ~np.isfinite(J).all(axis=(1, 2)) | (np.abs(np.linalg.det(J)) < 1e-300)
-        J[bad] = np.eye(m)
+        if fresh.any():
+            J[fresh] = _fd_jacobian(problem, xa[fresh], active[fresh], r[fresh],
+                                    _subset(geom, fresh))
+        was_fresh = fresh.copy()
+        singular = ~np.isfinite(J).all(axis=(1, 2)) | (np.abs(np.linalg.det(J)) < 1e-300)
+        J[singular] = np.eye(m)
         dx = -np.linalg.solve(J, np.nan_to_num(r)[..., None])[..., 0]
-        scale = np.max(np.abs(dx) / step_limit, axis=1)
-        dx /= np.maximum(scale, 1.0)[:, None]
+        dx /= np.maximum(np.max(np.abs(dx) / step_limit, axis=1), 1.0)[:, None]
         t = np.ones(active.size)
         pending = np.arange(active.size)
-        new_r, new_norm = r.copy(), norm.copy()
-        for _ in range(8):
+        new_x, new_r, new_norm, new_geom = xa.copy(), r.copy(), norm.copy(), geom
+        for _ in range(6):
             trial = xa[pending] + t[pending, None] * dx[pending]
-            rt, _ = problem.evaluate(trial, active[pending])
+            rt, st = problem.evaluate(trial, active[pending])
             nt = np.max(np.abs(rt), axis=1)
             ok = np.isfinite(nt) & (nt < norm[pending])
             accepted = pending[ok]
-            xa[accepted] = trial[ok]
-            new_r[accepted], new_norm[accepted] = rt[ok], nt[ok]
+            new_x[accepted], new_r[accepted], new_norm[accepted] = trial[ok], rt[ok], nt[ok]
+            new_geom = _assign(new_geom, accepted, _subset(st["geom"], ok))
             pending = pending[~ok]
             if pending.size == 0:
                 break
             t[pending] *= 0.5
-        new_norm[pending] = np.nan        # no decrease along the Newton direction: give up
-        x[active] = xa
-        r, norm = new_r, new_norm
+        # Broyden's update where a step was taken; a fresh Jacobian where the search failed
+        step = new_x - xa
+        moved = np.setdiff1d(np.arange(active.size), pending)
+        ds, dr = step[moved], new_r[moved] - r[moved]
+        denom = np.einsum("ij,ij->i", ds, ds)
+        J[moved] += ((dr - (J[moved] @ ds[..., None])[..., 0]) / denom[:, None])[..., None] \
+            * ds[:, None, :]
+        fresh[:] = False
+        fresh[pending] = True
+        new_norm[pending[was_fresh[pending]]] = np.nan   # failed with a fresh Jacobian: stop
+        x[active] = new_x
+        r, norm, geom = new_r, new_norm, new_geom
     return x, converged, iterations
+
+
+def _fd_jacobian(problem, xa, rows, r, geom, h=1e-7):
+    m = xa.shape[1]
+    J = np.empty((xa.shape[0], m, m))
+    for j in range(m):
+        xp = xa.copy()
+        xp[:, j] += h
+        reuse = geom if j >= problem.n_geometric else None
+        J[:, :, j] = (problem.evaluate(xp, rows, reuse)[0] - r) / h
+    return J
+
+
+def _subset(geom, mask):
+    return Geometry(**{f.name: getattr(geom, f.name)[mask] for f in fields(Geometry)})
+
+
+def _assign(geom, rows, part):
+    """A copy of geom with `rows` replaced by the rows of `part`."""
+    out = {}
+    for f in fields(Geometry):
+        values = getattr(geom, f.name).copy()
+        values[rows] = getattr(part, f.name)
+        out[f.name] = values
+    return Geometry(**out)
 
 
 def _broadcast(**inputs):
@@ -174,7 +217,8 @@ def solve_states(vehicle, *, roll_deg=None, radius_m=None, steer_deg=None, speed
     x, converged, iterations = _newton(problem, x0, tol, max_iter)
     everything = np.arange(x.shape[0])
     r, state = problem.evaluate(x, everything)
-    state.update(residual_vector=r, converged=converged, iterations=iterations, mode=mode)
+    state.update(residual_vector=r, converged=converged, iterations=iterations, mode=mode,
+                 inputs=flat)
     return shape, state, problem
 
 

@@ -116,10 +116,12 @@ def _report(vehicle, st, problem, options, tol):
     for name, flag in checks:        # later checks take precedence
         reason[flag] = name
     valid = reason == ""
+    given = st["inputs"]       # report the inputs exactly as given, not via radians
     fields = {
-        "roll_deg": np.degrees(st["phi"]), "radius_m": st["radius"],
+        "roll_deg": given["roll"] if "roll" in given else np.degrees(st["phi"]),
+        "radius_m": given["radius"] if "radius" in given else st["radius"],
         "speed_kmh": speed * 3.6, "speed_mps": speed, "yaw_rate": yaw_n,
-        "steer_deg": np.degrees(st["delta"]), "kinematic_steer_deg": np.degrees(geom.Delta),
+        "steer_deg": given["steer"] if "steer" in given else np.degrees(st["delta"]), "kinematic_steer_deg": np.degrees(geom.Delta),
         "front_camber_deg": np.degrees(geom.beta), "pitch_deg": np.degrees(geom.pitch),
         "slip_front_deg": np.degrees(np.abs(st["lam_f"])),
         "slip_rear_deg": np.degrees(np.abs(st["lam_r"])),
@@ -152,11 +154,13 @@ def phi10(vehicle, *, radius_m=10.0, bank_deg=0.0, geometry="thesis", equations=
                   tol=tol, phi10_deg=np.inf)
     scan = np.arange(0.0, max_roll_deg + 1e-9, 0.5)
     valid = solve(vehicle, roll_deg=scan, radius_m=radius_m, **kwargs).fields["valid"]
-    if valid.all():
-        return float(max_roll_deg)
-    first_bad = int(np.argmin(valid))
-    if first_bad == 0:
+    if not valid.any():
         return float("nan")
+    first_good = int(np.argmax(valid))     # a rider leaning out cannot hold small rolls
+    later_bad = np.flatnonzero(~valid[first_good:])
+    if later_bad.size == 0:
+        return float(max_roll_deg)
+    first_bad = first_good + int(later_bad[0])
     lo, hi = scan[first_bad - 1], scan[first_bad]
     while hi - lo > resolution_deg:
         mid = 0.5 * (lo + hi)

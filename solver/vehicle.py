@@ -26,7 +26,7 @@ TYRE_DEFAULTS = {
     "d4_f": 1.2, "d4_r": 1.2, "d5_f": 0.15, "d5_r": 0.4,
     "d6_f": 0.1, "d6_r": 0.1, "d7_f": 0.15, "d7_r": 0.15,
     "C_f": 1.6, "C_r": 1.6,
-    "N0_f": 100.0, "N0_r": 100.0,
+    "N0_f": 164.2, "N0_r": 164.2,   # calibrated: Grand King phi10 = 24.4 deg (thesis 4-2)
     "C_phi_f": 0.043, "C_phi_r": 0.04,
     "C_lambda_scale_f": 1.0, "C_lambda_scale_r": 1.0,
     "t0_f": 0.010, "t0_r": 0.009,
@@ -46,6 +46,7 @@ class Vehicle:
     rear_override: Body | None = None
     rider_override: Body | None = field(default=None)
     has_rider_override: bool = False
+    notes: tuple = ()
 
     @property
     def name(self) -> str:
@@ -79,6 +80,9 @@ class Vehicle:
 
     def with_rear(self, rear: Body, rider: Body | None) -> Vehicle:
         return replace(self, rear_override=rear, rider_override=rider, has_rider_override=True)
+
+    def with_note(self, note: str) -> Vehicle:
+        return replace(self, notes=(*self.notes, note))
 
     def front_tensor(self) -> np.ndarray:
         p = self.params

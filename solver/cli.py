@@ -1,0 +1,185 @@
+"""Command line: `python -m solver state ...` prints one state as JSON, `map` writes a grid.
+
+Bad input gives one line on stderr naming what and where, exit code 2, and no output file.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import io
+import json
+import math
+import os
+import sys
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from .errors import InputError
+from .geometry import GEOMETRIES
+from .solve import EQUATIONS
+from .states import SCALAR_FIELDS, solve
+from .vehicle import load_vehicle
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):
+        raise InputError(f"{self.prog}: {message}")
+
+
+def _number(name, low=None, high=None, low_open=False, high_open=True):
+    def parse(text):
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name} {text!r}: expected a number") from None
+        if not math.isfinite(value):
+            raise argparse.ArgumentTypeError(f"{name} {text!r}: expected a finite number")
+        if low is not None and (value < low or (low_open and value == low)):
+            raise argparse.ArgumentTypeError(
+                f"{name} {text}: expected {'>' if low_open else '>='} {low:g}")
+        if high is not None and (value > high or (high_open and value == high)):
+            raise argparse.ArgumentTypeError(
+                f"{name} {text}: expected {'<' if high_open else '<='} {high:g}")
+        return value
+    return parse
+
+
+def _grid(name, low=None, high=None, low_open=False):
+    element = _number(name, low, high, low_open)
+
+    def parse(text):
+        parts = text.split(":")
+        if len(parts) == 1:
+            return np.array([element(parts[0])])
+        if len(parts) != 3:
+            raise argparse.ArgumentTypeError(f"{name} {text!r}: expected start:stop:step")
+        start, stop = element(parts[0]), element(parts[1])
+        step = _number(f"{name} step")(parts[2])
+        if step <= 0 or stop < start:
+            raise argparse.ArgumentTypeError(
+                f"{name} {text!r}: expected start <= stop and a step > 0 (an empty or inverted "
+                "grid)")
+        count = int(math.floor((stop - start) / step + 1e-9)) + 1
+        return start + step * np.arange(count)
+    return parse
+
+
+ROLL = dict(low=-89.999, high=90.0)
+RADIUS = dict(low=0.0, low_open=True)
+
+
+def build_parser():
+    parser = _Parser(prog="python -m solver",
+                     description="Steady-cornering states of a two-wheeled vehicle.")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    common = _Parser(add_help=False)
+    common.add_argument("vehicle", help="id under config/vehicles/ or a path to a YAML file")
+    common.add_argument("--bank", type=_number("--bank", -45, 45, high_open=False), default=0.0,
+                        help="road bank angle (deg, + toward the centre)")
+    common.add_argument("--geometry", choices=GEOMETRIES, default="thesis")
+    common.add_argument("--equations", choices=EQUATIONS, default="printed")
+    state = sub.add_parser("state", parents=[common], help="one state as JSON")
+    state.add_argument("--roll", type=_number("--roll", **ROLL), help="roll angle (deg)")
+    state.add_argument("--radius", type=_number("--radius", **RADIUS), help="path radius (m)")
+    state.add_argument("--steer", type=_number("--steer", -89.999, 90), help="steer (deg)")
+    state.add_argument("--speed", type=_number("--speed", 0, low_open=True),
+                       help="speed (km/h)")
+    grid = sub.add_parser("map", parents=[common], help="a roll x radius grid as CSV")
+    grid.add_argument("--roll", type=_grid("--roll", **ROLL), default="0:30:0.5")
+    grid.add_argument("--radius", type=_grid("--radius", **RADIUS), default="5:300:5")
+    grid.add_argument("--out", required=True, help="CSV file to write")
+    return parser
+
+
+def _state(args, vehicle):
+    given = {k for k in ("roll", "radius", "steer", "speed") if getattr(args, k) is not None}
+    pairs = ({"roll", "radius"}, {"roll", "steer"}, {"speed", "radius"})
+    if given not in pairs:
+        raise InputError("state: give exactly one of --roll with --radius, --roll with --steer, "
+                         f"or --speed with --radius (got {', '.join(sorted(given)) or 'none'})")
+    states = solve(vehicle, roll_deg=args.roll, radius_m=args.radius, steer_deg=args.steer,
+                   speed_kmh=args.speed, bank_deg=args.bank, geometry=args.geometry,
+                   equations=args.equations)
+    record = states.record(0)
+    record["masses"] = {"m_f": float(vehicle.params["m_f"]), "m_r": float(vehicle.rear.mass)}
+    record["vehicle"] = vehicle.name
+    record["options"] = {"bank_deg": args.bank, "geometry": args.geometry,
+                         "equations": args.equations}
+    print(json.dumps(_jsonable(record), indent=2, sort_keys=False, allow_nan=False))
+
+
+def _jsonable(value):
+    if isinstance(value, dict):
+        return {k: _jsonable(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_jsonable(v) for v in value]
+    if isinstance(value, float) and not math.isfinite(value):
+        return None if math.isnan(value) else ("inf" if value > 0 else "-inf")
+    return value
+
+
+def format_table(table):
+    """CSV text of a solver table: fixed float format, so equal inputs give equal bytes."""
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    writer.writerow(SCALAR_FIELDS)
+    columns = [table[k] for k in SCALAR_FIELDS]
+    for row in zip(*columns, strict=True):
+        writer.writerow([_cell(v) for v in row])
+    return buffer.getvalue()
+
+
+def _cell(value):
+    if isinstance(value, (bool, np.bool_)):
+        return "True" if value else "False"
+    if isinstance(value, (int, np.integer)):
+        return str(int(value))
+    if isinstance(value, (float, np.floating)):
+        return f"{float(value):.10g}"
+    return str(value)
+
+
+def write_atomic(path, text):
+    """Write via a temporary file in the same folder, so no half-written result is left."""
+    path = Path(path)
+    folder = path.parent if str(path.parent) else Path(".")
+    if not folder.is_dir():
+        raise InputError(f"--out {path}: folder {folder} does not exist")
+    try:
+        handle, tmp = tempfile.mkstemp(dir=folder, prefix=f".{path.name}.", suffix=".tmp")
+    except OSError as exc:
+        raise InputError(f"--out {path}: cannot write in {folder} ({exc.strerror})") from None
+    try:
+        with os.fdopen(handle, "w", encoding="utf-8", newline="") as out:
+            out.write(text)
+        os.replace(tmp, path)
+    except OSError as exc:
+        Path(tmp).unlink(missing_ok=True)
+        raise InputError(f"--out {path}: cannot write ({exc.strerror})") from None
+
+
+def _map(args, vehicle):
+    out = Path(args.out)
+    if out.exists() and not os.access(out, os.W_OK):
+        raise InputError(f"--out {out}: file is not writable")
+    roll, radius = np.meshgrid(args.roll, args.radius, indexing="ij")
+    states = solve(vehicle, roll_deg=roll, radius_m=radius, bank_deg=args.bank,
+                   geometry=args.geometry, equations=args.equations)
+    write_atomic(out, format_table(states.table()))
+
+
+def main(argv=None):
+    try:
+        args = build_parser().parse_args(argv)
+        vehicle = load_vehicle(args.vehicle)
+        (_state if args.command == "state" else _map)(args, vehicle)
+    except InputError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    except BrokenPipeError:          # e.g. piped into `head`
+        sys.stderr.close()
+        return 0
+    return 0
