@@ -15,7 +15,7 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
-from .equilibrium import G, balance_system, place, solve_balance, steering_torque_parts
+from .equilibrium import G, balance_system, place, solve_balance
 from .geometry import GEOMETRIES, Geometry, steer_from_kinematic, vehicle_geometry
 from .tyre import magic_formula, tyre_parameters
 

@@ -169,7 +169,8 @@ def _schema_message(error, source, schema):
         key = unknown[0] if unknown else "?"
         close = [k for k in sorted(allowed) if k.lower() == key.lower()]
         hint = f" (did you mean {close[0]!r}?)" if close else ""
-        return f"{source}: unknown key {key!r}{hint}; expected only the thesis symbols of the schema"
+        return (f"{source}: unknown key {key!r}{hint}; expected only the thesis symbols of the "
+                "vehicle schema")
     if error.validator == "required":
         missing = error.message.split("'")[1] if "'" in error.message else error.message
         return f"{source}: missing required key {missing!r}: {_expected(schema, missing)}"
