@@ -1,0 +1,24 @@
+# Steady-cornering studies (Lin 2009 after Cossalter, Doria & Lot 1999).
+# `snakemake --cores 2` solves every vehicle and study variant in config/ and renders
+# reports/report.html. Layout: workflow/rules/*.smk (rules), workflow/scripts/*.py (code).
+
+from snakemake.utils import min_version
+
+min_version("9.0")
+
+
+configfile: "config/config.yaml"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/maps.smk"
+include: "workflow/rules/studies.smk"
+include: "workflow/rules/report.smk"
+
+
+rule all:
+    default_target: True
+    input:
+        "results/manifest.json",
+        "results/tables/validation.csv",
+        "reports/report.html",

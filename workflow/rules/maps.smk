@@ -1,0 +1,29 @@
+# One job per variant: its map, its characteristic lines and its region table.
+
+
+wildcard_constraints:
+    variant=VARIANT_RE,
+
+
+rule solve_variant:
+    input:
+        vehicle=lookup(dpath="{variant}/vehicle_file", within=SOLVE),
+        solver=SOLVER_SOURCES,
+        lib=LIB,
+    output:
+        map="results/maps/{variant}.csv",
+        lines="results/lines/{variant}.json",
+        regions="results/tables/regions_{variant}.csv",
+    params:
+        variant=lookup(dpath="{variant}", within=SOLVE),
+        grid=GRID,
+    conda:
+        ENV
+    log:
+        "results/logs/solve_variant/{variant}.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=15,
+    script:
+        "../scripts/solve_variant.py"

@@ -1,0 +1,107 @@
+# Study tables (thesis Tables 4-4 ... 5-9), the validation table and the manifest.
+
+
+rule manifest:
+    output:
+        "results/manifest.json",
+    params:
+        manifest=MANIFEST,
+    conda:
+        ENV
+    log:
+        "results/logs/manifest.log",
+    localrule: True
+    script:
+        "../scripts/write_manifest.py"
+
+
+rule comparison_table:
+    input:
+        maps=study_inputs("comparison"),
+        lib=LIB,
+    output:
+        table="results/tables/comparison.csv",
+    params:
+        study=lookup(dpath="comparison", within=STUDIES, default={"rows": []}),
+        radii=config["comparison_radii_m"],
+        line_radii=config["line_radii_m"],
+    conda:
+        ENV
+    log:
+        "results/logs/comparison_table.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    script:
+        "../scripts/study_tables.py"
+
+
+rule effect_table:
+    input:
+        maps=lambda w: study_inputs(w.study),
+        lib=LIB,
+    output:
+        table="results/tables/{study}.csv",
+    params:
+        study=lambda w: STUDIES[w.study],
+        line_radii=config["line_radii_m"],
+    wildcard_constraints:
+        study="perturbation|powertrain|camber|options",
+    conda:
+        ENV
+    log:
+        "results/logs/effect_table_{study}.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    script:
+        "../scripts/study_tables.py"
+
+
+rule posture_table:
+    input:
+        maps=study_inputs("posture"),
+        vehicle=lambda w: VEHICLE_FILES[config["posture"]["base"]],
+        solver=SOLVER_SOURCES,
+        lib=LIB,
+    output:
+        table="results/tables/posture.csv",
+    params:
+        study=lookup(dpath="posture", within=STUDIES, default={"rows": []}),
+        solve=lambda w: {v: SOLVE[v] for v in study_ids("posture")},
+        line_radii=config["line_radii_m"],
+    conda:
+        ENV
+    log:
+        "results/logs/posture_table.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    script:
+        "../scripts/study_tables.py"
+
+
+rule validation_table:
+    input:
+        tables=list(STUDY_TABLES.values()),
+        regions=variant_outputs(sorted(set(validation_region_variants().values())), ["regions"]),
+        thesis="workflow/resources/thesis_values.yaml",
+        lib=LIB,
+    output:
+        table="results/tables/validation.csv",
+    params:
+        regions=validation_region_variants(),
+        tables=STUDY_TABLES,
+    conda:
+        ENV
+    log:
+        "results/logs/validation_table.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    script:
+        "../scripts/validation_table.py"

@@ -1,0 +1,209 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: Study configuration of the cornering pipeline (config/config.yaml).
+type: object
+additionalProperties: false
+definitions:
+  grid:
+    type: string
+    pattern: '^\s*-?[0-9.]+\s*:\s*-?[0-9.]+\s*:\s*-?[0-9.]+\s*$'
+    description: a grid "start:stop:step" of three numbers
+  vehicle_id:
+    type: string
+    pattern: '^[A-Za-z0-9_][A-Za-z0-9_.-]*$'
+    description: a vehicle id (file name without .yaml, letters, digits, _ . -)
+  name:
+    type: string
+    pattern: '^[A-Za-z0-9_]+$'
+    description: a name of letters, digits and _
+  number:
+    type: number
+    description: a number
+  positive:
+    type: number
+    exclusiveMinimum: 0
+    description: a number > 0
+  radii:
+    type: array
+    minItems: 1
+    items: {$ref: "#/definitions/positive"}
+    description: a non-empty list of radii > 0 (m)
+  point:
+    type: object
+    additionalProperties: false
+    required: [x, y, z]
+    properties:
+      x: {$ref: "#/definitions/number"}
+      y: {$ref: "#/definitions/number"}
+      z: {$ref: "#/definitions/positive"}
+  body:
+    type: object
+    additionalProperties: false
+    required: [mass, x, y, z]
+    properties:
+      mass: {$ref: "#/definitions/positive"}
+      x: {$ref: "#/definitions/number"}
+      y: {$ref: "#/definitions/number"}
+      z: {$ref: "#/definitions/positive"}
+      I:
+        type: array
+        items: {type: number, minimum: 0}
+        minItems: 3
+        maxItems: 3
+        description: three principal inertias >= 0 (kg m^2)
+  geometry:
+    type: string
+    enum: [thesis, exact]
+  equations:
+    type: string
+    enum: [printed, appendix]
+  label:
+    type: string
+    minLength: 1
+    description: a non-empty label
+required: [vehicles_dir, maps]
+properties:
+  vehicles_dir:
+    type: string
+    minLength: 1
+    description: a directory of vehicle files
+  maps:
+    type: object
+    additionalProperties: false
+    required: [roll_deg, radius_m]
+    properties:
+      roll_deg: {$ref: "#/definitions/grid"}
+      radius_m: {$ref: "#/definitions/grid"}
+      chart_speed_kmh:
+        type: array
+        items: {type: number, minimum: 0}
+        minItems: 2
+        maxItems: 2
+        default: [0, 120]
+        description: a speed axis [min, max] in km/h
+      geometry: {$ref: "#/definitions/geometry", default: thesis}
+      equations: {$ref: "#/definitions/equations", default: printed}
+  line_radii_m: {$ref: "#/definitions/radii", default: [50, 150]}
+  comparison_radii_m: {$ref: "#/definitions/radii", default: [10, 50, 150]}
+  comparison:
+    type: object
+    additionalProperties: false
+    properties:
+      enabled: {type: boolean, default: true}
+      empty: {type: boolean, default: true}
+    default: {}
+  perturbation:
+    type: object
+    additionalProperties: false
+    required: [base, parameters, factors]
+    properties:
+      enabled: {type: boolean, default: true}
+      base: {$ref: "#/definitions/vehicle_id"}
+      parameters:
+        type: array
+        items:
+          type: string
+          enum: [p, epsilon, a_n, r_f, r_r, m_f, m_r, C_lambda_f, C_lambda_r]
+        uniqueItems: true
+      factors:
+        type: array
+        items: {$ref: "#/definitions/positive"}
+        description: a list of factors > 0
+      extra_factors:
+        type: object
+        propertyNames:
+          enum: [p, epsilon, a_n, r_f, r_r, m_f, m_r, C_lambda_f, C_lambda_r]
+        additionalProperties:
+          type: array
+          items: {$ref: "#/definitions/positive"}
+        default: {}
+  powertrain:
+    type: object
+    additionalProperties: false
+    required: [base, bodies, battery_mass, positions, variants]
+    properties:
+      enabled: {type: boolean, default: true}
+      base: {$ref: "#/definitions/vehicle_id"}
+      bodies:
+        type: object
+        propertyNames: {$ref: "#/definitions/name"}
+        additionalProperties: {$ref: "#/definitions/body"}
+      battery_mass: {$ref: "#/definitions/positive"}
+      positions:
+        type: object
+        propertyNames: {$ref: "#/definitions/name"}
+        additionalProperties:
+          type: array
+          items: {$ref: "#/definitions/point"}
+      hub_motor_spin_inertia:
+        type: [number, "null"]
+        exclusiveMinimum: 0
+        description: a spin inertia > 0 (kg m^2) or null
+      variants:
+        type: object
+        propertyNames: {$ref: "#/definitions/name"}
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [label]
+          properties:
+            label: {$ref: "#/definitions/label"}
+            remove: {type: array, items: {$ref: "#/definitions/name"}, default: []}
+            add: {type: array, items: {$ref: "#/definitions/name"}, default: []}
+            batteries: {type: [string, "null"], default: null}
+  posture:
+    type: object
+    additionalProperties: false
+    required: [base, hip_x, hip_z, moving_fraction, variants]
+    properties:
+      enabled: {type: boolean, default: true}
+      base: {$ref: "#/definitions/vehicle_id"}
+      hip_x: {$ref: "#/definitions/number"}
+      hip_z: {$ref: "#/definitions/positive"}
+      moving_fraction:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1
+        description: a fraction in (0, 1]
+      speed_check:
+        type: object
+        additionalProperties: false
+        properties:
+          roll_deg: {type: number, minimum: 0, exclusiveMaximum: 90, description: "a roll angle in [0, 90) deg"}
+          radius_m: {$ref: "#/definitions/positive"}
+        default: {roll_deg: 15, radius_m: 30}
+      variants:
+        type: object
+        propertyNames: {$ref: "#/definitions/name"}
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [label, pitch_deg, lean_deg]
+          properties:
+            label: {$ref: "#/definitions/label"}
+            pitch_deg: {type: number, minimum: -90, maximum: 90, description: "an angle in [-90, 90] deg"}
+            lean_deg: {type: number, minimum: -90, maximum: 90, description: "an angle in [-90, 90] deg"}
+  camber:
+    type: object
+    additionalProperties: false
+    required: [base, bank_deg]
+    properties:
+      enabled: {type: boolean, default: true}
+      base: {$ref: "#/definitions/vehicle_id"}
+      bank_deg: {type: number, exclusiveMinimum: -45, exclusiveMaximum: 45, description: "a bank angle in (-45, 45) deg"}
+      sweep_deg: {$ref: "#/definitions/grid"}
+  options:
+    type: object
+    additionalProperties: false
+    required: [vehicles, runs]
+    properties:
+      enabled: {type: boolean, default: true}
+      vehicles: {type: array, items: {$ref: "#/definitions/vehicle_id"}}
+      runs:
+        type: array
+        items:
+          type: object
+          additionalProperties: false
+          required: [geometry, equations]
+          properties:
+            geometry: {$ref: "#/definitions/geometry"}
+            equations: {$ref: "#/definitions/equations"}

@@ -1,0 +1,1 @@
+../../solver/schemas/vehicle.schema.yaml

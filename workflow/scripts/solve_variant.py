@@ -1,0 +1,42 @@
+"""Solve one variant's map; write its map CSV, characteristic lines and region table."""
+
+import studylib as lib
+
+lib.use_workdir_solver()
+
+import numpy as np  # noqa: E402
+
+from solver import SCALAR_FIELDS, load_vehicle, phi10, solve  # noqa: E402
+from solver.variants import build_variant  # noqa: E402
+
+sm = snakemake  # noqa: F821 (injected by Snakemake)
+job = sm.params.variant
+grid = sm.params.grid
+options = {"bank_deg": job["bank_deg"], "geometry": job["geometry"],
+           "equations": job["equations"]}
+
+veh = build_variant(load_vehicle(job["vehicle_file"]), job["spec"])
+roll2d, radius2d = np.meshgrid(np.asarray(grid["roll_deg"], float),
+                               np.asarray(grid["radius_m"], float), indexing="ij")
+table = solve(veh, roll_deg=roll2d, radius_m=radius2d, **options).table()
+columns = {k: np.asarray(table[k]).ravel() for k in SCALAR_FIELDS}
+
+# Sorted by roll then radius (CONTRACT); the (ij) meshgrid already is, this makes it explicit.
+order = np.lexsort((columns["radius_m"], columns["roll_deg"]))
+lib.write_csv(sm.output.map, list(SCALAR_FIELDS),
+              zip(*(columns[k][order] for k in SCALAR_FIELDS), strict=True))
+
+# phi10: the largest valid roll at R = 10 m (solver), drawn as states solved at that roll.
+f10 = float(phi10(veh, **options))
+radii = np.asarray(grid["radius_m"], float)
+phi_states = None
+if np.isfinite(f10):
+    line = solve(veh, roll_deg=np.full(radii.shape, f10), radius_m=radii, **options).table()
+    ok = np.asarray(line["converged"], bool) & np.isfinite(np.asarray(line["speed_kmh"], float))
+    phi_states = (radii, np.asarray(line["speed_kmh"], float), np.full(radii.shape, f10), ok)
+
+m = lib.Map(columns)
+lines = lib.characteristic_lines(m, phi_states)
+lib.write_json(sm.output.lines, lib.lines_json(sm.wildcards.variant,
+                                               f10 if np.isfinite(f10) else None, lines))
+lib.write_csv(sm.output.regions, lib.REGION_COLUMNS, lib.region_rows(m, lines), digits=6)
