@@ -92,6 +92,12 @@ def front_com_upright(v):
     return x, h
 
 
+def steering_axis_x(v, height):
+    """Where the steering axis is, at a height, ahead of the rear contact (a_n = normal trail)."""
+    eps = np.radians(v["epsilon_deg"])
+    return v["p"] + v["a_n"] / np.cos(eps) - height * np.tan(eps)
+
+
 def _front_orientation(rear_rotation, caster, delta):
     return rear_rotation @ rot_y(np.full_like(delta, caster)) @ rot_z(delta)
 
@@ -144,9 +150,10 @@ def _exact_front(v, phi, delta, mu):
     eps = np.radians(v["epsilon_deg"])
     pose = _ExactPose(v, phi, mu)
     axis = np.array([np.sin(eps), 0.0, np.cos(eps)])
-    ground = np.array([v["p"] + v["a_n"], 0.0, 0.0])
+    ground_trail = v["a_n"] / np.cos(eps)      # a_n is the normal trail (Cossalter)
+    ground = np.array([v["p"] + ground_trail, 0.0, 0.0])
     steer = rot_y(np.full_like(delta, eps)) @ rot_z(delta) @ rot_y(np.full_like(delta, -eps))
-    axle_centre = ground + apply(steer, np.array([-v["a_n"], 0.0, -v["r_f"]]))
+    axle_centre = ground + apply(steer, np.array([-ground_trail, 0.0, -v["r_f"]]))
     Rf = _front_orientation(pose.R, eps, delta)
     e = apply(Rf, np.array([0.0, 1.0, 0.0]))
     down = np.array([0.0, 0.0, 1.0])
@@ -179,7 +186,7 @@ def exact_geometry(vehicle, phi, delta) -> Geometry:
     heading = np.stack([e[..., 1], -e[..., 0], np.zeros_like(phi)], axis=-1)
     Delta = np.arctan2(heading[..., 1], heading[..., 0])
     beta = np.arcsin(np.clip(e[..., 2], -1.0, 1.0))
-    q_upright = np.array([v["p"] + v["a_n"] - v["h_q"] * np.tan(eps), 0.0, -v["h_q"]])
+    q_upright = np.array([steering_axis_x(v, v["h_q"]), 0.0, -v["h_q"]])
     normal = np.array([np.cos(eps), 0.0, -np.sin(eps)])
     gf_upright = q_upright + apply(steer, v["l_z"] * axis + v["e_f"] * normal)
     P_f = contact * np.array([1.0, 1.0, 0.0])

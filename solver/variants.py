@@ -11,6 +11,7 @@ import numpy as np
 
 from .bodies import Body, combine, make_body, negated, physical_problems, rotated_about
 from .errors import InputError
+from .geometry import steering_axis_x
 from .rotations import rot_x, rot_y
 
 PERTURBABLE = ("p", "epsilon", "a_n", "r_f", "r_r", "m_f", "m_r", "C_lambda_f", "C_lambda_r")
@@ -114,16 +115,16 @@ def perturb(vehicle, parameter, factor):
     if parameter == "p":            # caster and trail kept: the front end moves forward
         shift = v["p"] * (factor - 1)
         return vehicle.with_params(p=v["p"] * factor, b_q=v["b_q"] + shift)
-    if parameter == "epsilon":      # p and trail kept; Q keeps its height, slides along the axis
-        eps0 = np.radians(v["epsilon_deg"])
-        eps1 = np.radians(v["epsilon_deg"] * factor)
-        if not eps1 < np.pi / 2:
-            raise InputError(f"caster x {factor} = {v['epsilon_deg'] * factor} deg: expected < 90")
-        b_q = v["b_q"] + v["h_q"] * (np.tan(eps0) - np.tan(eps1))
-        return vehicle.with_params(epsilon_deg=v["epsilon_deg"] * factor, b_q=float(b_q))
-    if parameter == "a_n":          # p and caster kept: the steering axis moves
-        shift = v["a_n"] * (factor - 1)
-        return vehicle.with_params(a_n=v["a_n"] * factor, b_q=v["b_q"] + shift)
+    if parameter in ("epsilon", "a_n"):
+        # epsilon: p and trail kept; a_n: p and caster kept. Q keeps its height and slides
+        # along the moved steering axis (keeping the table's own small offset from the axis).
+        key = "epsilon_deg" if parameter == "epsilon" else "a_n"
+        changed = vehicle.with_params(**{key: v[key] * factor})
+        if not changed.params["epsilon_deg"] < 90:
+            raise InputError(f"caster x {factor} = {changed.params['epsilon_deg']} deg: "
+                             "expected < 90")
+        b_q = v["b_q"] + steering_axis_x(changed.params, v["h_q"]) - steering_axis_x(v, v["h_q"])
+        return changed.with_params(b_q=float(b_q))
     if parameter in ("r_f", "r_r"):  # crown radius kept
         w = parameter[-1]
         crown = v[f"r_{w}"] - v[f"rho_{w}"]

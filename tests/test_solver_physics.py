@@ -1,0 +1,273 @@
+"""Physics invariants of the solver: each test states a relation that must hold."""
+
+import numpy as np
+import pytest
+
+from solver import load_vehicle, solve
+from solver.geometry import contact_offset, kinematic_steer_angle
+from solver.solve import TOLERANCE, TORQUE_PARTS
+from solver.states import steering_ratio
+from solver.tyre import cornering_stiffness, magic_formula, peak_force, tyre_parameters
+from solver.variants import build_variant
+
+VEHICLES = ["motorcycle1", "grand_king", "venox", "gtr", "choinori"]
+
+
+@pytest.fixture(scope="module")
+def gk():
+    return load_vehicle("grand_king")
+
+
+@pytest.mark.parametrize("vid", VEHICLES)
+def test_contact_offset_upright_and_unsteered(vid):
+    v = load_vehicle(vid).params
+    phi = np.radians(np.array([0.0, 10.0, 25.0, 40.0]))
+    dX, dY = contact_offset(phi, np.zeros(4), v)
+    assert dX[0] == pytest.approx(v["p"], abs=1e-12)
+    assert dY[0] == pytest.approx(0.0, abs=1e-12)
+    crowns = (v["r_f"] - v["rho_f"]) - (v["r_r"] - v["rho_r"])
+    np.testing.assert_allclose(dY, crowns * np.sin(phi), atol=1e-12)
+
+
+def test_magic_formula_odd_slope_and_peak(gk):
+    tyre = tyre_parameters(gk, "r")
+    Fz, alpha = 900.0, np.linspace(-0.3, 0.3, 601)
+    for gamma in (0.0, 0.2, 0.45):
+        F, _, _ = magic_formula(alpha, gamma, Fz, 0.0, tyre)
+        F_mirror, _, _ = magic_formula(-alpha, -gamma, Fz, 0.0, tyre)
+        np.testing.assert_allclose(F_mirror, -F, atol=1e-9)
+    h = 1e-7
+    slope = (magic_formula(h, 0.0, Fz, 0.0, tyre)[0]
+             - magic_formula(-h, 0.0, Fz, 0.0, tyre)[0]) / (2 * h)
+    assert slope == pytest.approx(cornering_stiffness(Fz, tyre), rel=1e-6)
+    F0, _, D = magic_formula(np.linspace(-2, 2, 4001), 0.0, Fz, 0.0, tyre)
+    assert np.max(np.abs(F0)) <= D + 1e-9
+    assert np.max(np.abs(F0)) == pytest.approx(peak_force(Fz, 0.0, tyre), rel=1e-4)
+
+
+def test_camber_thrust_sign_and_stiffness(gk):
+    tyre = tyre_parameters(gk, "f")
+    Fz, h = 700.0, 1e-7
+    thrust = (magic_formula(0.0, h, Fz, 0.0, tyre)[0]
+              - magic_formula(0.0, -h, Fz, 0.0, tyre)[0]) / (2 * h)
+    assert thrust == pytest.approx(tyre["C_phi"] * cornering_stiffness(Fz, tyre), rel=1e-5)
+
+
+def test_steering_ratio_is_one_without_slip():
+    Delta = np.radians(np.array([0.3, 2.0, 10.0, -3.0]))
+    np.testing.assert_allclose(steering_ratio(Delta, 0 * Delta, 0 * Delta), 1.0, rtol=1e-12)
+
+
+def test_rigid_tyres_give_neutral_steer(gk):
+    st = solve(gk, roll_deg=[5.0, 15.0, 25.0], radius_m=[50.0, 30.0, 20.0], tyres="rigid")
+    assert st.fields["converged"].all()
+    np.testing.assert_allclose(st.fields["steering_ratio"], 1.0, atol=1e-8)
+
+
+def test_kinematic_steer_matches_geometry(gk):
+    st = solve(gk, roll_deg=[10.0, 20.0], radius_m=[40.0, 15.0])
+    eps = np.radians(gk["epsilon_deg"])
+    Delta = kinematic_steer_angle(np.radians(st.fields["roll_deg"]),
+                                  np.radians(st.fields["steer_deg"]), eps)
+    np.testing.assert_allclose(np.degrees(Delta), st.fields["kinematic_steer_deg"], atol=1e-12)
+
+
+@pytest.fixture(scope="module")
+def gk_states(gk):
+    roll, radius = np.meshgrid([2.0, 10.0, 18.0, 24.0], [8.0, 30.0, 120.0], indexing="ij")
+    return solve(gk, roll_deg=roll, radius_m=radius)
+
+
+def test_states_converge_and_report_residual(gk_states):
+    f = gk_states.fields
+    assert f["converged"].all()
+    assert (f["residual"] <= TOLERANCE).all()
+    assert (f["iterations"] >= 1).all()
+
+
+def test_torque_parts_sum_to_total(gk_states):
+    f = gk_states.fields
+    total = sum(f[f"tau_{p}"] for p in TORQUE_PARTS)
+    np.testing.assert_allclose(total, f["steering_torque"], rtol=1e-12, atol=1e-12)
+
+
+def _printed_balances(vehicle, r):
+    """(3.27)-(3.33) as printed (mu = 0, flat road), expanded by hand, from a CLI record."""
+    v = vehicle.params
+    g, eps = 9.81, np.radians(v["epsilon_deg"])
+    phi, delta = np.radians(r["roll_deg"]), np.radians(r["steer_deg"])
+    D = np.radians(r["kinematic_steer_deg"])
+    psi = r["yaw_rate"]
+    Xpr, Ypr, _ = r["points"]["P_r"]
+    Xpf, Ypf, _ = r["points"]["P_f"]
+    Xgr, Ygr, Zgr = r["points"]["G_r"]
+    Xgf, Ygf, Zgf = r["points"]["G_f"]
+    mr, mf = v["m_r"], v["m_f"]
+    Nf, Nr, Ff, Fr, Sf, Sr = (r["forces"][k] for k in ("N_f", "N_r", "F_f", "F_r", "S_f", "S_r"))
+    beta = np.radians(r["front_camber_deg"])
+    lam_f = -np.radians(r["slip_front_deg"])
+    lam_r = -np.radians(r["slip_rear_deg"])
+    Myf, Myr = -v["f_w_f"] * v["r_f"] * Nf, -v["f_w_r"] * v["r_r"] * Nr
+    Mzf = -v["t0_f"] * (1 - abs(lam_f) / v["lambda_max_f"]) * Ff - v["M1_f"] * Nf * beta
+    Mzr = -v["t0_r"] * (1 - abs(lam_r) / v["lambda_max_r"]) * Fr - v["M1_r"] * Nr * phi
+    c, s = np.cos, np.sin
+    # (2.47)-(2.50) with mu = 0 (the missing sin mu cos mu of (2.47) restored)
+    I_cxzr = mr * Xgr * Zgr + c(phi) * v["I_xzr"]
+    I_cyzr = mr * Ygr * Zgr + c(phi) * s(phi) * (v["I_zr"] - v["I_yr"])
+    Ixf, Iyf, Izf = v["I_xf"], v["I_yf"], v["I_zf"]
+    I_cxzf = (mf * Xgf * Zgf + (Ixf * c(delta) ** 2 + Iyf * s(delta) ** 2 - Izf) * c(eps) * s(eps)
+              * c(phi) + (Iyf - Ixf) * c(eps) * c(delta) * s(delta) * s(phi))
+    I_cyzf = (mf * Ygf * Zgf
+              + c(delta) * s(delta) * s(eps) * (Ixf - Iyf) * (c(phi) ** 2 - s(phi) ** 2)
+              + c(phi) * s(phi) * (Ixf * (c(delta) ** 2 * s(eps) ** 2 - s(delta) ** 2)
+                                   + Iyf * (s(delta) ** 2 * s(eps) ** 2 - c(delta) ** 2)
+                                   + Izf * c(eps) ** 2))
+    t_r, t_f = v["r_r"] - v["rho_r"], v["r_f"] - v["rho_f"]
+    w_r = -r["speed_mps"] * c(lam_r) / (v["rho_r"] + t_r * c(phi))
+    V_f = psi * np.hypot(Xpf, Ypf)
+    w_f = -V_f * c(lam_f) / (v["rho_f"] + t_f * c(beta))
+    Iwr, Iwf = v["I_wr"], v["I_wf"]
+    return np.array([
+        Sr + Sf * c(D) - Ff * s(D) + (mr * Xgr + mf * Xgf) * psi**2,                  # (3.27)
+        Ff * c(D) + Fr + Sf * s(D) + (mr * Ygr + mf * Ygf) * psi**2,                  # (3.28)
+        Nr + Nf + (mr + mf) * g,                                                      # (3.29)
+        g * (mr * Ygr + mf * Ygf) + Nr * Ypr + Nf * Ypf - Myf * s(D)                  # (3.31)
+        - (I_cyzr + I_cyzf) * psi**2
+        + (Iwr * w_r * c(phi) + Iwf * w_f * (c(delta) * c(phi) - s(eps) * s(delta) * s(phi))) * psi,
+        -g * (mr * Xgr + mf * Xgf) - Nr * Xpr - Nf * Xpf + Myf * c(D) + Myr           # (3.32)
+        + (I_cxzr + I_cxzf) * psi**2 + Iwf * psi * w_f * c(eps) * s(delta),
+        Ff * (Xpf * c(D) + Ypf * s(D)) + Sf * (Xpf * s(D) - Ypf * c(D)) + Fr * Xpr    # (3.33)
+        - Sr * Ypr + Mzf + Mzr,
+    ])
+
+
+@pytest.mark.parametrize("vid", VEHICLES)
+@pytest.mark.parametrize("roll, radius", [(5.0, 60.0), (15.0, 30.0), (22.0, 12.0)])
+def test_printed_balances_hold_at_the_returned_state(vid, roll, radius):
+    vehicle = load_vehicle(vid)
+    r = solve(vehicle, roll_deg=roll, radius_m=radius).record(0)
+    assert r["converged"]
+    weight = (vehicle["m_r"] + vehicle["m_f"]) * 9.81
+    scale = np.array([weight] * 3 + [weight * vehicle["p"]] * 3)
+    residual = np.abs(_printed_balances(vehicle, r)) / scale
+    assert residual.max() <= 1e-8, residual
+
+
+def test_printed_torque_parts_match(gk):
+    """(3.36), (3.38), (3.39), (3.42) expanded as printed; (3.40) with its cos/sin typo fixed."""
+    r = solve(gk, roll_deg=18.0, radius_m=25.0).record(0)
+    v = gk.params
+    c, s = np.cos, np.sin
+    eps = np.radians(v["epsilon_deg"])
+    phi, delta = np.radians(r["roll_deg"]), np.radians(r["steer_deg"])
+    D = np.radians(r["kinematic_steer_deg"])
+    Xq, Yq, Zq = r["points"]["Q"]
+    Xpf, Ypf, _ = r["points"]["P_f"]
+    Xgf, Ygf, _ = r["points"]["G_f"]
+    Nf, Ff, Sf = r["forces"]["N_f"], r["forces"]["F_f"], r["forces"]["S_f"]
+    parts = r["torque_parts"]
+    assert parts["gravity"] == pytest.approx(
+        v["m_f"] * 9.81 * ((Yq - Ygf) * s(eps) + (Xq - Xgf) * c(eps) * s(phi)), rel=1e-10)
+    assert parts["normal"] == pytest.approx(
+        Nf * ((Yq - Ypf) * s(eps) + (Xq - Xpf) * c(eps) * s(phi)), rel=1e-10)
+    assert parts["lateral"] == pytest.approx(
+        Ff * c(eps) * c(phi) * ((Yq - Ypf) * s(D) + (Xq - Xpf) * c(D))
+        - Ff * Zq * (c(D) * s(eps) - s(D) * c(eps) * s(phi)), rel=1e-10)
+    assert parts["longitudinal"] == pytest.approx(
+        Sf * c(eps) * c(phi) * ((Ypf - Yq) * c(D) + (Xq - Xpf) * s(D))
+        - Sf * Zq * (s(D) * s(eps) + c(D) * c(eps) * s(phi)), rel=1e-10)
+    t_f = v["r_f"] - v["rho_f"]
+    beta = np.radians(r["front_camber_deg"])
+    w_f = -r["yaw_rate"] * np.hypot(Xpf, Ypf) * c(np.radians(r["slip_front_deg"])) / (
+        v["rho_f"] + t_f * c(beta))
+    assert parts["gyroscopic"] == pytest.approx(
+        r["yaw_rate"] * v["I_wf"] * w_f * (s(delta) * s(phi) - c(delta) * c(phi) * s(eps)),
+        rel=1e-10)
+
+
+def test_thin_tyres_without_wheel_inertia_follow_the_point_mass_law(gk):
+    """V_G^2 = g R_G tan(phi_G): phi_G is the lean of the whole centre of mass G about the line
+    joining the contact points (the rear frame's roll, corrected for steer offsets)."""
+    thin = gk.with_params(rho_f=gk["r_f"], rho_r=gk["r_r"], I_wf=0.0, I_wr=0.0)
+    roll = np.array([5.0, 10.0, 15.0, 20.0, 25.0])
+    st = solve(thin, roll_deg=roll, radius_m=np.full(roll.size, 50.0))
+    m_r, m_f = thin.rear.mass, thin["m_f"]
+    for i in range(roll.size):
+        rec = st.record(i)
+        pts = {k: np.array(v) for k, v in rec["points"].items()}
+        G = (m_r * pts["G_r"] + m_f * pts["G_f"]) / (m_r + m_f)
+        line = (pts["P_f"] - pts["P_r"])[:2]
+        normal = np.array([-line[1], line[0]]) / np.hypot(*line)      # toward the centre
+        tan_lean = normal @ (G - pts["P_r"])[:2] / -G[2]
+        R_G = np.hypot(G[0], G[1])
+        V_G = rec["yaw_rate"] * R_G
+        assert V_G**2 == pytest.approx(9.81 * R_G * tan_lean, rel=0.01), rec["roll_deg"]
+
+
+def test_adding_then_removing_the_rider_is_the_identity(gk):
+    empty = build_variant(gk, {"kind": "empty"})
+    rider = gk.rider
+    spec = {"kind": "bodies", "add": [{"name": "rider", "mass": rider.mass, "x": rider.com[0],
+                                       "y": rider.com[1], "z": -rider.com[2],
+                                       "I": list(np.diag(rider.inertia_array))}]}
+    back = build_variant(empty, spec)
+    assert back.rear.mass == pytest.approx(gk.rear.mass, rel=1e-12)
+    np.testing.assert_allclose(back.rear.com, gk.rear.com, atol=1e-12)
+    np.testing.assert_allclose(back.rear.inertia_array, gk.rear.inertia_array, atol=1e-10)
+
+
+def test_zero_posture_is_the_identity(gk):
+    same = build_variant(gk, {"kind": "posture", "pitch_deg": 0, "lean_deg": 0,
+                              "hip_x": 0.35, "hip_z": 0.75, "moving_fraction": 0.6})
+    np.testing.assert_allclose(same.rear.inertia_array, gk.rear.inertia_array, atol=1e-10)
+    np.testing.assert_allclose(same.rear.com, gk.rear.com, atol=1e-12)
+
+
+def test_three_input_modes_agree(gk):
+    base = solve(gk, roll_deg=17.0, radius_m=40.0).record(0)
+    by_steer = solve(gk, roll_deg=17.0, steer_deg=base["steer_deg"]).record(0)
+    by_speed = solve(gk, speed_kmh=base["speed_kmh"], radius_m=40.0).record(0)
+    for other in (by_steer, by_speed):
+        assert other["converged"]
+        for key in ("radius_m", "roll_deg", "speed_kmh", "steer_deg", "steering_torque"):
+            assert other[key] == pytest.approx(base[key], rel=1e-6, abs=1e-8), key
+
+
+def test_speed_grows_with_roll_and_lean_limit_is_marked(gk):
+    st = solve(gk, roll_deg=np.arange(0.0, 45.0, 1.0), radius_m=10.0)
+    f = st.fields
+    assert np.all(np.diff(f["speed_kmh"][f["valid"]]) > 0)
+    assert not f["valid"][-1]
+    assert set(f["invalid_reason"][~f["valid"]]) <= {"slip_front", "slip_rear", "tyre_saturated",
+                                                      "wheel_lift", "no_solution"}
+    assert set(f["region"][~f["valid"]]) == {"IV"}
+
+
+def test_far_outside_the_envelope_every_valid_state_is_converged(gk):
+    roll, radius = np.meshgrid(np.arange(0.0, 60.1, 2.0), [2.0, 3.0, 5.0, 10.0, 40.0, 300.0],
+                               indexing="ij")
+    f = solve(gk, roll_deg=roll, radius_m=radius, phi10_deg=90.0).fields
+    assert (~f["valid"]).sum() > 0
+    assert (f["residual"][f["valid"]] <= TOLERANCE).all()
+    assert f["converged"][f["valid"]].all()
+    nan_valid = f["valid"] & ~np.isfinite(f["speed_kmh"])
+    assert not nan_valid.any()
+
+
+def test_bank_toward_the_centre_raises_speed(gk):
+    flat = solve(gk, roll_deg=15.0, radius_m=30.0).record(0)
+    banked = solve(gk, roll_deg=15.0, radius_m=30.0, bank_deg=10.0).record(0)
+    adverse = solve(gk, roll_deg=15.0, radius_m=30.0, bank_deg=-10.0).record(0)
+    assert adverse["speed_kmh"] < flat["speed_kmh"] < banked["speed_kmh"]
+    # roll is measured from the road normal: 15 deg on a 10 deg bank is 25 deg from vertical
+    point_mass = np.sqrt(9.81 * 30.0 * np.tan(np.radians(25.0))) * 3.6
+    assert banked["speed_kmh"] == pytest.approx(point_mass, rel=0.06)
+
+
+def test_exact_geometry_agrees_with_thesis_for_knife_edge_wheels(gk):
+    knife = gk.with_params(rho_f=gk["r_f"], rho_r=gk["r_r"])
+    a = solve(knife, roll_deg=15.0, radius_m=30.0).record(0)
+    b = solve(knife, roll_deg=15.0, radius_m=30.0, geometry="exact").record(0)
+    assert b["speed_kmh"] == pytest.approx(a["speed_kmh"], rel=2e-3)
+    assert b["steer_deg"] == pytest.approx(a["steer_deg"], rel=5e-3)
+    assert b["steering_torque"] == pytest.approx(a["steering_torque"], abs=0.05)
