@@ -146,6 +146,8 @@ def write_atomic(path, text):
     """Write via a temporary file in the same folder, so no half-written result is left."""
     path = Path(path)
     folder = path.parent if str(path.parent) else Path(".")
+    if folder.exists() and not folder.is_dir():
+        raise InputError(f"--out {path}: {folder} is not a folder")
     if not folder.is_dir():
         raise InputError(f"--out {path}: folder {folder} does not exist")
     try:
