@@ -67,15 +67,17 @@ def centripetal(omega, r):
     return cross(omega, cross(omega, r))
 
 
-def body_rate_of_momentum(omega, J):
-    """omega x (J omega) per unit psi_n^2: the central part of dK/dt (2.47)-(2.50)."""
-    return cross(omega, (J @ omega[..., None])[..., 0])
+def body_rate_of_momentum(omega, R, J_body):
+    """omega x (J omega) per unit psi_n^2 with J = R J_body R^T: the central part of dK/dt
+    (2.47)-(2.50), evaluated as matrix-vector products."""
+    in_body = (np.swapaxes(R, -1, -2) @ omega[..., None])
+    return cross(omega, (R @ (J_body @ in_body))[..., 0])
 
 
-def front_inertial_moment(pl, geom, m_f, I_wf):
+def front_inertial_moment(pl, geom, m_f, I_wf, J_front):
     """The front assembly's dK/dt about C per unit psi_n^2, split (body, wheel spin)."""
     body = (cross(pl.r_Gf, m_f * centripetal(pl.omega, pl.r_Gf))
-            + body_rate_of_momentum(pl.omega, geom.J_f))
+            + body_rate_of_momentum(pl.omega, geom.R_f, J_front))
     spin = cross(pl.omega, I_wf * pl.spin_f[..., None] * geom.axle_f)
     return body, spin
 
@@ -108,9 +110,10 @@ def balance_system(vehicle, geom, pl, phi, lam_f, lam_r, tf, tr):
         cross(pl.r_Pr, X * one),
     ]
     acc = m_r * centripetal(pl.omega, pl.r_Gr) + m_f * centripetal(pl.omega, pl.r_Gf)
-    front_body, front_spin = front_inertial_moment(pl, geom, m_f, v["I_wf"])
+    front_body, front_spin = front_inertial_moment(pl, geom, m_f, v["I_wf"],
+                                                   vehicle.front_tensor())
     rear = (cross(pl.r_Gr, m_r * centripetal(pl.omega, pl.r_Gr))
-            + body_rate_of_momentum(pl.omega, geom.J_r)
+            + body_rate_of_momentum(pl.omega, geom.R_r, vehicle.rear.inertia_array)
             + cross(pl.omega, v["I_wr"] * pl.spin_r[..., None] * geom.axle_r))
     columns_force.append(-acc)
     columns_moment.append(-(rear + front_body + front_spin))
@@ -164,7 +167,7 @@ def steering_torque_parts(vehicle, geom, pl, forces, s, lam_f, tf, flip_tyre_mom
     M_zf = -pneumatic_trail(lam_f, tf) * F_f - tf["M1"] * geom.beta * N_f       # (2.27)
     s_ = s[..., None]
     inertial = (cross(arm_G, m_f * s_ * centripetal(pl.omega, pl.r_Gf))
-                + s_ * body_rate_of_momentum(pl.omega, geom.J_f))
+                + s_ * body_rate_of_momentum(pl.omega, geom.R_f, vehicle.front_tensor()))
     spin = s_ * cross(pl.omega, v["I_wf"] * pl.spin_f[..., None] * geom.axle_f)
     tyre_moment = -dot(u, M_yf[..., None] * pl.e_lat + M_zf[..., None] * Z)
     parts = {

@@ -34,13 +34,19 @@ class Geometry:
     Q: np.ndarray
     G_r: np.ndarray
     G_f: np.ndarray
-    J_r: np.ndarray            # rear central tensor in road axes (n, 3, 3)
-    J_f: np.ndarray            # front central tensor in road axes (n, 3, 3)
+    R_r: np.ndarray            # rear-frame axes -> road axes (n, 3, 3)
+    R_f: np.ndarray            # front-frame axes (z along the steering axis) -> road axes
     axle_r: np.ndarray         # rear spin axis (unit)
     axle_f: np.ndarray         # front spin axis (unit)
     steer_axis: np.ndarray     # u_zf (2.58): along the steering axis, downward
     rolling_radius_r: np.ndarray
     rolling_radius_f: np.ndarray
+
+
+def central_tensors(vehicle, geom):
+    """Rear and front central inertia tensors in road axes, R J R^T (2.47)-(2.50)."""
+    return (congruence(geom.R_r, vehicle.rear.inertia_array),
+            congruence(geom.R_f, vehicle.front_tensor()))
 
 
 def lever_l1(r_f, caster, a_n):
@@ -122,7 +128,7 @@ def thesis_geometry(vehicle, phi, delta) -> Geometry:
     return Geometry(
         dX=dX, dY=dY, Delta=Delta, beta=beta, pitch=np.zeros_like(phi), P_f=P_f, Q=Q,
         G_r=G_r, G_f=G_f,
-        J_r=congruence(Rr, vehicle.rear.inertia_array), J_f=congruence(Rf, vehicle.front_tensor()),
+        R_r=Rr, R_f=Rf,
         axle_r=apply(Rr, np.array([0.0, 1.0, 0.0])), axle_f=apply(Rf, np.array([0.0, 1.0, 0.0])),
         steer_axis=apply(Rf, np.array([0.0, 0.0, 1.0])),
         rolling_radius_r=v["rho_r"] + (v["r_r"] - v["rho_r"]) * np.cos(phi),
@@ -194,8 +200,7 @@ def exact_geometry(vehicle, phi, delta) -> Geometry:
         dX=P_f[..., 0], dY=P_f[..., 1], Delta=Delta, beta=beta, pitch=mu, P_f=P_f,
         Q=pose.point(q_upright), G_r=pose.point(np.asarray(vehicle.rear.com)),
         G_f=pose.point(gf_upright),
-        J_r=congruence(pose.R, vehicle.rear.inertia_array),
-        J_f=congruence(Rf, vehicle.front_tensor()),
+        R_r=pose.R, R_f=Rf,
         axle_r=apply(pose.R, np.array([0.0, 1.0, 0.0])), axle_f=e,
         steer_axis=apply(Rf, np.array([0.0, 0.0, 1.0])),
         rolling_radius_r=v["rho_r"] + (v["r_r"] - v["rho_r"]) * np.cos(phi),
