@@ -17,7 +17,7 @@ import numpy as np
 
 from .equilibrium import G, balance_system, place, solve_balance
 from .geometry import GEOMETRIES, Geometry, steer_from_kinematic, vehicle_geometry
-from .tyre import magic_formula, tyre_parameters
+from .tyre import magic_formula, peak_force, tyre_parameters
 
 EQUATIONS = ("printed", "appendix")
 TOLERANCE = 1e-9
@@ -34,6 +34,7 @@ class Options:
     geometry: str = "thesis"
     equations: str = "printed"
     tyres: str = "magic_formula"   # or "rigid": no slip, lateral forces are constraint forces
+    rear_d0_typo: bool = False     # diagnostic only: the appendix's `Dyr/D0f` (SPEC section 7)
 
     def __post_init__(self):
         if self.geometry not in GEOMETRIES:
@@ -79,7 +80,8 @@ class _Problem:
         camber_f = phi if self.options.equations == "appendix" else geom.beta
         with np.errstate(invalid="ignore", divide="ignore"):
             Ff_mf, arg_f, D_f = magic_formula(-lam_f, camber_f, -N_f, S_f, self.tf)
-            Fr_mf, arg_r, D_r = magic_formula(-lam_r, phi, -N_r, S_r, self.tr)
+            typo = (peak_force(-N_f, camber_f, self.tf) if self.options.rear_d0_typo else None)
+            Fr_mf, arg_r, D_r = magic_formula(-lam_r, phi, -N_r, S_r, self.tr, typo)
             if self.options.tyres == "rigid":
                 res = [kin, lam_f, lam_r]
             else:

@@ -76,16 +76,16 @@ class States:
 
 def solve(vehicle, *, roll_deg=None, radius_m=None, steer_deg=None, speed_kmh=None,
           bank_deg=0.0, geometry="thesis", equations="printed", tyres="magic_formula",
-          tol=TOLERANCE, phi10_deg=None) -> States:
+          tol=TOLERANCE, phi10_deg=None, rear_d0_typo=False) -> States:
     """Solve steady turns for arrays of inputs (one of three input pairs)."""
-    options = Options(np.radians(bank_deg), geometry, equations, tyres)
+    options = Options(np.radians(bank_deg), geometry, equations, tyres, rear_d0_typo)
     shape, st, problem = solve_states(vehicle, roll_deg=roll_deg, radius_m=radius_m,
                                       steer_deg=steer_deg, speed_kmh=speed_kmh,
                                       options=options, tol=tol)
     fields, points = _report(vehicle, st, problem, options, tol)
     if phi10_deg is None:
         phi10_deg = phi10(vehicle, bank_deg=bank_deg, geometry=geometry, equations=equations,
-                          tyres=tyres, tol=tol)
+                          tyres=tyres, tol=tol, rear_d0_typo=rear_d0_typo)
     fields["region"] = region_labels(fields["valid"], fields["roll_deg"], phi10_deg,
                                      fields["steer_deg"], fields["steering_torque"],
                                      fields["steering_ratio"])
@@ -149,10 +149,11 @@ def _saturated(st, problem):
 
 
 def phi10(vehicle, *, radius_m=10.0, bank_deg=0.0, geometry="thesis", equations="printed",
-          tyres="magic_formula", tol=TOLERANCE, max_roll_deg=60.0, resolution_deg=1e-3):
+          tyres="magic_formula", tol=TOLERANCE, max_roll_deg=60.0, resolution_deg=1e-3,
+          rear_d0_typo=False):
     """The largest valid roll at R_c = 10 m (deg): the phi10 line of the characteristic chart."""
     kwargs = dict(bank_deg=bank_deg, geometry=geometry, equations=equations, tyres=tyres,
-                  tol=tol, phi10_deg=np.inf)
+                  tol=tol, phi10_deg=np.inf, rear_d0_typo=rear_d0_typo)
     scan = np.arange(0.0, max_roll_deg + 1e-9, 0.5)
     valid = solve(vehicle, roll_deg=scan, radius_m=radius_m, **kwargs).fields["valid"]
     if not valid.any():

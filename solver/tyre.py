@@ -18,11 +18,13 @@ def peak_force(Fz, gamma, tyre):
     return tyre["d4"] * Fz / (1 + tyre["d7"] * gamma**2)
 
 
-def magic_formula(alpha, gamma, Fz, Fx, tyre):
+def magic_formula(alpha, gamma, Fz, Fx, tyre, D0_in_slip=None):
     """Lateral force F_y and the Magic-Formula argument B (alpha_eq + S_H), (2.30)-(2.37).
 
     Returns (F_y, x, D) where x is the argument of arctan; C arctan|x| > pi/2 means the
-    slip is past the force peak (the tyre saturates).
+    slip is past the force peak (the tyre saturates). ``D0_in_slip`` replaces this tyre's D0
+    in (2.31): only to reproduce the appendix program's rear inversion, which uses the front
+    tyre's D0 (`Dyr/D0f`, a typo kept out of every default).
     """
     C = tyre["C"]
     C_l0 = cornering_stiffness(Fz, tyre)
@@ -35,7 +37,8 @@ def magic_formula(alpha, gamma, Fz, Fx, tyre):
     S_H = C_phi * gamma / C_l - S_V / C_l                                 # (2.35)
     B = C_l / (C * D)                                                     # (2.34)
     camber_shift = C_phi * gamma / C_l
-    alpha_eq = (D0 / D) * (alpha + camber_shift) - camber_shift           # (2.31)
+    D0_slip = D0 if D0_in_slip is None else D0_in_slip
+    alpha_eq = (D0_slip / D) * (alpha + camber_shift) - camber_shift      # (2.31)
     x = B * (alpha_eq + S_H)
     return D * np.sin(C * np.arctan(x)) + S_V, x, D                       # (2.30)
 
