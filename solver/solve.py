@@ -17,7 +17,7 @@ import numpy as np
 
 from .equilibrium import G, balance_system, place, solve_balance
 from .geometry import GEOMETRIES, Geometry, steer_from_kinematic, vehicle_geometry
-from .tyre import magic_formula, peak_force, tyre_parameters
+from .tyre import cornering_stiffness, magic_formula, peak_force, tyre_parameters
 
 EQUATIONS = ("printed", "appendix")
 TOLERANCE = 1e-9
@@ -64,6 +64,28 @@ class _Problem:
         else:
             phi, delta, radius = x[:, 0], x[:, 1], f["radius"]
         return phi, delta, radius, x[:, -2], x[:, -1]
+
+    def predict(self, x):
+        """One pass of the thesis's fixed-point scheme (linear tyres) as the starting point:
+        the forces at the first guess give the slips, and the slips a new steer or radius."""
+        idx = np.arange(x.shape[0])
+        _, st = self.evaluate(x, idx)
+        slips = []
+        for F, N, gamma, tyre in ((st["F_f"], st["N_f"], st["camber_f"], self.tf),
+                                  (st["F_r"], st["N_r"], st["phi"], self.tr)):
+            stiffness = cornering_stiffness(-N, tyre) / (1 + tyre["d5"] * gamma**2)
+            camber_thrust = tyre["C_phi"] / tyre["scale"] * stiffness * gamma
+            slips.append(-(F - camber_thrust) / stiffness)
+        lam_f, lam_r = (np.clip(np.nan_to_num(s), -0.08, 0.08) for s in slips)
+        out = x.copy()
+        out[:, -2], out[:, -1] = lam_f, lam_r
+        geom = st["geom"]
+        if self.mode == "roll_radius":      # (2.22): the kinematic steer for the new slips
+            R = st["radius"]
+            Delta = np.arctan2(geom.dX + R * np.sin(lam_r), R * np.cos(lam_r) - geom.dY) - lam_f
+            eps = np.radians(self.vehicle.params["epsilon_deg"])
+            out[:, 0] = steer_from_kinematic(st["phi"], Delta, eps)
+        return out
 
     def evaluate(self, x, idx, geom=None):
         """Residual vector (n, m) and the state it implies (reusing `geom` when given)."""
@@ -216,6 +238,8 @@ def solve_states(vehicle, *, roll_deg=None, radius_m=None, steer_deg=None, speed
         delta0 = steer_from_kinematic(phi0, np.arctan(v["p"] / fixed["radius"]), eps)
         x0 = np.stack([phi0, delta0, np.zeros_like(phi0), np.zeros_like(phi0)], axis=-1)
     problem = _Problem(vehicle, options, mode, fixed)
+    if options.tyres == "magic_formula":
+        x0 = problem.predict(x0)
     x, converged, iterations = _newton(problem, x0, tol, max_iter)
     everything = np.arange(x.shape[0])
     r, state = problem.evaluate(x, everything)
