@@ -1,18 +1,134 @@
-# PLACEHOLDER (pipeline side): the report helper replaces this file with the real report rules.
-# The hook the pipeline relies on: a rule producing reports/report.html from results/.
+# The report: figures (also marked for `snakemake --report`) and reports/report.html.
+#
+# Which variants get their own figures, and which study figures exist, is decided from the
+# manifest alone (workflow/scripts/report_plan.py), so a new vehicle file adds its figures and
+# its report sections without any change here or in the templates.
+
+import os
+import sys as _sys
+
+_SCRIPTS = str(ROOT / "workflow" / "scripts")
+if _SCRIPTS not in _sys.path:
+    _sys.path.insert(0, _SCRIPTS)
+import report_plan as _rp  # noqa: E402
+
+REPORT_CONFIG = os.path.relpath(CONFIG_FILE) if os.path.isabs(CONFIG_FILE) else CONFIG_FILE
+REPORT_BANK = float((config.get("camber") or {}).get("bank_deg", 10.0))
+FIGURE_VARIANTS = [v["id"] for v in _rp.figure_variants(MANIFEST, REPORT_BANK)]
+STUDY_FIGURES = _rp.study_figures(MANIFEST, REPORT_BANK)
+FIGURE_CODE = [
+    "matplotlibrc",
+    "workflow/scripts/figures.py",
+    "workflow/scripts/report_data.py",
+    "workflow/scripts/report_plan.py",
+]
+REPORT_CODE = FIGURE_CODE + [
+    "workflow/scripts/report_context.py",
+    "workflow/scripts/report_config.py",
+    "workflow/scripts/studylib.py",
+    "reports/validation_notes.yaml",
+    *sorted(str(p.relative_to(ROOT)) for p in (ROOT / "reports/templates").rglob("*.j2")),
+    "reports/templates/style.css",
+]
+
+
+def variant_figure_files(ids):
+    return [f"results/figures/{f}" for v in ids for f in _rp.variant_figures(v).values()]
+
+
+def study_figure_files():
+    return [f"results/figures/{f['file']}" for f in STUDY_FIGURES]
+
+
+rule plot_variant:
+    input:
+        map="results/maps/{variant}.csv",
+        lines="results/lines/{variant}.json",
+        code=FIGURE_CODE,
+    output:
+        maps=report(
+            "results/figures/variants/{variant}_maps.png",
+            caption="../../reports/captions/variant_maps.rst",
+            category="Contour maps",
+            labels={"variant": "{variant}", "figure": "contour maps"},
+        ),
+        chart=report(
+            "results/figures/variants/{variant}_chart.png",
+            caption="../../reports/captions/variant_chart.rst",
+            category="Characteristic charts",
+            labels={"variant": "{variant}", "figure": "characteristic chart"},
+        ),
+    params:
+        label=lambda w: VARIANTS[w.variant]["label"],
+    conda:
+        ENV
+    log:
+        "results/logs/plot_variant/{variant}.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    script:
+        "../scripts/plot_variant.py"
+
+
+if STUDY_FIGURES:
+
+    rule plot_studies:
+        input:
+            manifest="results/manifest.json",
+            tables=list(STUDY_TABLES.values()),
+            maps=variant_outputs(VARIANTS, ["map", "lines"]),
+            code=FIGURE_CODE,
+        output:
+            [
+                report(
+                    f,
+                    caption="../../reports/captions/studies.rst",
+                    category="Studies",
+                    labels={"figure": Path(f).stem},
+                )
+                for f in study_figure_files()
+            ],
+        params:
+            outdir="results/figures/studies",
+            bank_deg=REPORT_BANK,
+        conda:
+            ENV
+        log:
+            "results/logs/plot_studies.log",
+        threads: 1
+        resources:
+            mem_mb=2000,
+            runtime=20,
+        script:
+            "../scripts/plot_studies.py"
 
 
 rule report:
     input:
         manifest="results/manifest.json",
-        tables=list(STUDY_TABLES.values()) + ["results/tables/validation.csv"],
-        maps=variant_outputs(VARIANTS, ["map", "lines", "regions"]),
+        validation="results/tables/validation.csv",
+        tables=list(STUDY_TABLES.values()),
+        regions=variant_outputs(VARIANTS, ["regions"]),
+        figures=variant_figure_files(FIGURE_VARIANTS) + study_figure_files(),
+        config=[REPORT_CONFIG, *VEHICLE_FILES.values()],
+        code=REPORT_CODE,
     output:
-        "reports/report.html",
+        report("reports/report.html", caption="../../reports/captions/report.rst",
+               category="Report"),
+    params:
+        config_file=REPORT_CONFIG,
+        vehicles_dir=str(VEHICLES_DIR),
+        command="snakemake --cores 2"
+        + ("" if REPORT_CONFIG == "config/config.yaml" else f" --configfile {REPORT_CONFIG}"),
     conda:
         ENV
     log:
         "results/logs/report.log",
-    shell:
-        "printf '<!doctype html><title>cornering</title><p>report placeholder</p>\\n' "
-        "> {output} 2> {log}"
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=10,
+    script:
+        "../scripts/render_report.py"

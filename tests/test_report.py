@@ -1,0 +1,179 @@
+"""The report: self-contained, escaped, numbered, complete and byte-identical on rerun.
+
+Runs on synthetic results (tests/test_report_fixtures.py) shaped like docs/CONTRACT.md, so it
+needs neither the solver nor a pipeline run; tests/test_report_e2e.py runs the real rules.
+"""
+
+from __future__ import annotations
+
+import html as htmlmod
+import re
+import shutil
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+from test_report_fixtures import EVIL_NAME, make_figures, make_results, render
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO / "workflow" / "scripts"))
+
+CHAPTERS = ["Summary", "Model and assumptions", "Characteristics of", "Design parameters",
+            "Vehicle comparison", "EV and hybrids", "Rider posture", "Road camber",
+            "Where the torque comes from", "Validation", "Reproducibility"]
+
+
+@pytest.fixture(scope="module")
+def synth(tmp_path_factory):
+    root = tmp_path_factory.mktemp("report")
+    results, cfg, vdir = make_results(root)
+    make_figures(results)
+    out = root / "report.html"
+    stats = render(results, cfg, vdir, out)
+    return {"root": root, "results": results, "cfg": cfg, "vdir": vdir, "out": out,
+            "html": out.read_text(encoding="utf-8"), "stats": stats}
+
+
+def test_every_chapter_in_order(synth):
+    heads = re.findall(r'<h2 id="[^"]+" class="chapter[^"]*"><span class="num">[^<]+</span> '
+                       r'([^<]+)</h2>', synth["html"])
+    assert len(heads) == len(CHAPTERS)
+    for want, got in zip(CHAPTERS, heads, strict=True):
+        assert got.startswith(want), (want, got)
+    assert synth["stats"]["chapters"] == 10 and synth["stats"]["appendices"] == 1
+
+
+def test_self_contained_no_fetch(synth):
+    h = synth["html"]
+    assert "<script" not in h and "<link" not in h and "@import" not in h
+    assert "url(" not in h
+    srcs = re.findall(r'\ssrc="([^"]*)"', h)
+    assert srcs and all(s.startswith("data:image/png;base64,") for s in srcs)
+    hrefs = re.findall(r'\shref="([^"]*)"', h)
+    assert hrefs and all(x.startswith("#") for x in hrefs)
+    assert "Content-Security-Policy" in h
+
+
+def test_every_reference_resolves_and_labels_are_unique(synth):
+    h = synth["html"]
+    ids = re.findall(r'\sid="([^"]+)"', h)
+    assert len(ids) == len(set(ids)), "duplicate ids"
+    for target in set(re.findall(r'\shref="#([^"]+)"', h)):
+        assert target in ids, target
+    assert "?" not in re.findall(r'class="ref"[^>]*>[^<]*?(\?)', h)
+    fig_nums = re.findall(r'<span class="num">Figure ([0-9A-Z.]+)\.</span>', h)
+    tab_nums = re.findall(r'<span class="num">Table ([0-9A-Z.]+)\.</span>', h)
+    assert len(fig_nums) == len(set(fig_nums)) == synth["stats"]["figures"]
+    assert len(tab_nums) == len(set(tab_nums)) == synth["stats"]["tables"]
+    assert fig_nums[0] == "3.1"  # chapter-relative numbering
+
+
+def test_html_in_names_is_escaped_everywhere(synth):
+    h = synth["html"]
+    assert "<b>x</b>" not in h and "<i>with markup</i>" not in h
+    escaped = htmlmod.escape(EVIL_NAME, quote=True).replace("&#x27;", "&#39;")
+    assert escaped.replace("&quot;", "&#34;") in h
+    # the vehicle is there as data: a parameter-table column, a comparison section, figures
+    assert h.count(escaped.replace("&quot;", "&#34;")) >= 5
+    assert "&lt;i&gt;with markup&lt;/i&gt; &amp; an ampersand" in h
+
+
+def test_added_vehicle_appears_without_template_change(synth):
+    h = synth["html"]
+    assert 'id="sec-vehicle-evil"' in h
+    assert 'id="fig-vchart-evil"' in h and 'id="fig-vchart-evil-empty"' in h
+    assert 'id="fig-vmaps-evil"' in h
+
+
+def test_every_validation_row_and_each_disagreement_explained(synth):
+    h = synth["html"]
+    rows = pd.read_csv(synth["results"] / "tables" / "validation.csv", keep_default_na=False)
+    for case in rows["case"]:
+        assert f"<th>{htmlmod.escape(case, quote=True).replace('&quot;', '&#34;')}</th>" in h
+    section = h.split('id="sec-disagreements"')[1].split("</dl>")[0]
+    flagged = ["phi10 " + EVIL_NAME, "Table 4-7 p x1.2: torque",
+               "Table 4-4 Motorcycle 1, II: V max"]
+    for case in flagged:
+        assert htmlmod.escape(case, quote=True).replace("&quot;", "&#34;") in section
+    assert "Table 4-7 p x1.2: tau0 line" not in section  # agreement needs no explanation
+    assert section.count('class="todo"') == 3
+
+
+def test_summary_numbers_come_from_the_data(synth):
+    summary = synth["html"].split('id="ch-summary"')[1].split('id="ch-model"')[0]
+    assert "Motorcycle 1 26.4°" in summary  # phi10 = 24 * 1.1 in the synthetic data
+    assert "Kymco Grand King 125 24.0°" in summary
+    assert "Validation: of 3 published numbers, 2 are matched within 5 %" in summary
+
+
+def test_no_timestamps_or_machine_paths(synth):
+    h = synth["html"]
+    assert not re.search(r"\b20\d\d-\d\d-\d\d\b", h)
+    assert not re.search(r"\b\d\d:\d\d:\d\d\b", h)
+    assert str(synth["root"]) not in h and "/tmp/" not in h
+
+
+def test_rendering_twice_is_byte_identical(synth, tmp_path):
+    out2 = tmp_path / "again.html"
+    render(synth["results"], synth["cfg"], synth["vdir"], out2)
+    assert out2.read_bytes() == synth["out"].read_bytes()
+
+
+def test_figures_are_byte_identical_on_rerun(synth, tmp_path):
+    copy = tmp_path / "results"
+    shutil.copytree(synth["results"], copy)
+    shutil.rmtree(copy / "figures")
+    make_figures(copy)
+    for p in sorted((synth["results"] / "figures").rglob("*.png")):
+        assert (copy / "figures" / p.relative_to(synth["results"] / "figures")).read_bytes() \
+            == p.read_bytes(), p.name
+
+
+def test_invalid_states_are_masked(synth):
+    import figures
+    import matplotlib.pyplot as plt
+    import report_data as rd
+
+    df = rd.load_map(synth["results"], "grand_king").copy()
+    df.loc[~df["valid"], "steering_torque"] = 1e6  # garbage where the state is invalid
+    R, V, bad, Z = rd.grid(df, "steering_torque")
+    assert bad.sum() == (~df["valid"]).sum() > 0
+    fig, ax = plt.subplots()
+    figures.contour_map(ax, df, "steering_torque", "τ", None, "RdBu_r", "%.1f")
+    filled = [c for c in ax.collections if hasattr(c, "levels")]
+    assert filled and max(np.max(c.levels) for c in filled) < 1e3
+    plt.close(fig)
+
+
+def test_unknown_reference_is_an_error():
+    import render_report
+
+    n = render_report.Numbering(known={"fig-a": "1.1"})
+    assert n.ref("fig-a") == "1.1"
+    with pytest.raises(KeyError):
+        n.ref("fig-missing")
+    n.chapter("ch-x", "X")
+    n.fig("fig-b")
+    with pytest.raises(ValueError):
+        n.fig("fig-b")
+
+
+def test_config_assumptions_keep_their_rationale():
+    import report_config as rc
+
+    text = "a:\n  b: 1.5   # why b\n  c: 2\nd: x  # why d\n"
+    assert rc.config_assumptions(text) == [
+        {"key": "a.b", "value": "1.5", "comment": "why b"},
+        {"key": "d", "value": "x", "comment": "why d"}]
+
+
+def test_templates_autoescape_and_strict():
+    import jinja2
+    import render_report
+
+    env = render_report.environment()
+    assert env.autoescape is True and env.undefined is jinja2.StrictUndefined
+    with pytest.raises(jinja2.UndefinedError):
+        env.from_string("{{ missing }}").render()

@@ -1,0 +1,290 @@
+"""The report's figures: contour maps and characteristic charts in the (R_c, V) plane,
+line overlays for the design studies, and the torque breakdown. One style (root matplotlibrc),
+Okabe-Ito colours; invalid states are masked, never drawn as valid."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import report_data as rd  # noqa: E402
+from matplotlib.colors import BoundaryNorm, TwoSlopeNorm  # noqa: E402
+from matplotlib.patches import Patch  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[2]
+matplotlib.rc_file(ROOT / "matplotlibrc")
+os.environ.setdefault("SOURCE_DATE_EPOCH", "0")
+
+OKABE = ["#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#F0E442", "#000000"]
+R_LIM, V_LIM = (0.0, 300.0), (0.0, 120.0)
+LINE_STYLE = {
+    "phi10": dict(color="#000000", ls="-", lw=2.0),
+    "delta0": dict(color="#D55E00", ls="--", lw=2.0),
+    "tau0": dict(color="#0072B2", ls="-.", lw=2.0),
+    "xi1": dict(color="#009E73", ls=":", lw=2.2),
+}
+REGION_COLOURS = {"I": "#B7E4C7", "I'": "#D8F3DC", "I''": "#FDE2B3", "II": "#CFE3F5",
+                  "III": "#F6C6B4", "IV": "#E0E0E0"}
+MAP_SPECS = [
+    ("roll_deg", "Roll angle φ (deg)", np.arange(0, 31, 2.5), "cividis", "%.1f°"),
+    ("steer_deg", "Steering angle δ (deg)", None, "PuOr_r", "%.2f°"),
+    ("steering_ratio", "Steering ratio ξ (–)", None, "PuOr_r", "%g"),
+    ("steering_torque", "Steering torque τ (N m)", None, "RdBu_r", "%.1f"),
+]
+
+
+def tex_safe(text: str) -> str:
+    """Plain text for matplotlib (a `$` in a vehicle name must not start mathtext)."""
+    return str(text).replace("$", r"\$")
+
+
+def save(fig, path) -> None:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, format="png", metadata={"Software": None})
+    plt.close(fig)
+
+
+def _axes_rv(ax, title: str | None = None) -> None:
+    ax.set_xlim(*R_LIM)
+    ax.set_ylim(*V_LIM)
+    ax.set_xlabel("Turn radius R$_c$ (m)")
+    ax.set_ylabel("Speed V (km/h)")
+    if title:
+        ax.set_title(tex_safe(title))
+
+
+def _nice(x: float) -> float:
+    e = 10 ** np.floor(np.log10(x))
+    for m in (1, 2, 2.5, 5, 10):
+        if x <= m * e:
+            return float(m * e)
+    return float(10 * e)
+
+
+def _levels(z: np.ndarray, n: int = 12) -> np.ndarray:
+    """About n 'nice' levels over the 1st-99th percentile of z, always including 0."""
+    z = z[np.isfinite(z)]
+    if z.size == 0:
+        return np.array([-1.0, 0.0, 1.0])
+    lo, hi = np.percentile(z, [1, 99])
+    lo, hi = min(lo, 0.0), max(hi, 0.0)
+    if hi - lo <= 0:
+        hi, lo = hi + 1.0, lo - 1.0
+    step = _nice((hi - lo) / n)
+    return np.arange(np.floor(lo / step), np.ceil(hi / step) + 1) * step
+
+
+# Steering ratio levels: drawn as contours of 1/ξ, which stays finite across δ = 0 (ξ = ±∞).
+XI_LEVELS = [-1, -2, -3, -5, np.inf, 5, 3, 2, 1.5, 1.2, 1.1, 1.05, 1, 0.8, 0.5]
+
+
+def _xi_label(u: float) -> str:
+    return "∞" if abs(u) < 1e-12 else f"{1 / u:.3g}"
+
+
+def contour_map(ax, df, field, label, levels, cmap, fmt) -> None:
+    R, V, bad, Z = rd.grid(df, field)
+    Z = np.where(bad, np.nan, Z.astype(float))
+    norm = None
+    if field == "steering_ratio":
+        with np.errstate(divide="ignore"):
+            Z = np.where(np.isinf(Z), 0.0, 1.0 / Z)
+        levels = np.sort([0.0 if np.isinf(x) else 1.0 / x for x in XI_LEVELS])
+        fmt = _xi_label
+    elif field == "steer_deg":
+        levels = np.array([-5, -2, -1, -0.5, -0.2, -0.1, -0.05, 0, 0.05, 0.1, 0.2, 0.5, 1,
+                           2, 5, 10, 20])
+    elif levels is None:
+        levels = _levels(Z)
+    Zm = np.ma.masked_invalid(Z)
+    _invalid_backdrop(ax, R, V, bad)
+    if Zm.count() >= 4:
+        if field in ("steer_deg", "steering_ratio", "roll_deg"):
+            norm = BoundaryNorm(levels, plt.get_cmap(cmap).N, extend="both")
+        else:
+            norm = TwoSlopeNorm(0.0, vmin=min(levels[0], -1e-9), vmax=max(levels[-1], 1e-9))
+        Vf = _fill_speed(V)
+        cf = ax.contourf(R, Vf, Zm, levels=levels, cmap=cmap, norm=norm, extend="both",
+                         alpha=0.85)
+        cs = ax.contour(R, Vf, Zm, levels=levels, colors="k", linewidths=0.6)
+        ax.clabel(cs, fmt=fmt, fontsize=7, inline=True, inline_spacing=2)
+        cb = plt.colorbar(cf, ax=ax, label=label, shrink=0.9, ticks=levels)
+        if field == "steering_ratio":
+            cb.ax.set_yticklabels([_xi_label(u) for u in levels])
+    _axes_rv(ax, label)
+
+
+def _fill_speed(V: np.ndarray) -> np.ndarray:
+    """Finite coordinates for contouring: a missing speed takes its column's largest."""
+    ok = np.isfinite(V)
+    if ok.all():
+        return V
+    col = np.nanmax(np.where(ok, V, -np.inf), axis=0, keepdims=True)
+    return np.where(ok, V, np.broadcast_to(col, V.shape))
+
+
+def _invalid_backdrop(ax, R, V, bad) -> None:
+    """Hatch the invalid states (outside the usable envelope) so they read as 'not valid'."""
+    if not bad.any():
+        return
+    Vf = np.where(np.isfinite(V), V, np.nan)
+    Zb = np.ma.masked_invalid(np.where(np.isfinite(Vf), bad.astype(float), np.nan))
+    Vb = np.ma.masked_invalid(Vf)
+    ax.contourf(R, Vb, Zb, levels=[0.5, 1.5], colors="none", hatches=["////"])
+    ax.contourf(R, Vb, Zb, levels=[0.5, 1.5], colors=["#EEEEEE"], alpha=0.6)
+
+
+def maps_figure(df, title: str):
+    fig, axes = plt.subplots(2, 2, figsize=(11, 8.2))
+    for ax, (field, label, levels, cmap, fmt) in zip(axes.ravel(), MAP_SPECS, strict=True):
+        contour_map(ax, df, field, label, levels, cmap, fmt)
+    fig.suptitle(tex_safe(title) + " — hatched: invalid (tyre slip beyond limit)", fontsize=10)
+    return fig
+
+
+def draw_lines(ax, lines: dict, style_override: dict | None = None, label_suffix: str = "",
+               names=("phi10", "delta0", "tau0", "xi1")) -> list:
+    handles = []
+    for name in names:
+        polys = lines.get("lines", {}).get(name) or []
+        style = dict(LINE_STYLE[name], **(style_override or {}))
+        first = True
+        for poly in polys:
+            pts = np.asarray(poly, dtype=float)
+            if pts.ndim != 2 or len(pts) < 2:
+                continue
+            label = rd.LINE_NAMES[name] + label_suffix if first else None
+            (h,) = ax.plot(pts[:, 0], pts[:, 1], label=label, **style)
+            if first:
+                handles.append(h)
+            first = False
+    return handles
+
+
+def chart_figure(df, lines: dict, title: str):
+    """Characteristic chart (thesis Fig 4-8): regions shaded and labelled, the four lines."""
+    fig, ax = plt.subplots(figsize=(8.4, 5.6))
+    R, V, _, reg = rd.grid(df, "region", valid_only=False)
+    names = [r for r in rd.REGION_ORDER if (reg == r).any()]
+    ok = np.isfinite(V)
+    Vf = _fill_speed(V)
+    for r in names:
+        ind = np.ma.masked_array(np.where(reg == r, 1.0, 0.0), mask=~ok)
+        ax.contourf(R, Vf, ind, levels=[0.5, 1.5], colors=[REGION_COLOURS.get(r, "#FFFFFF")])
+    for r in names:
+        sel = (reg == r) & ok & (V <= V_LIM[1]) & (R <= R_LIM[1])
+        if sel.sum() < 3:
+            continue
+        rr, vv = R[sel], V[sel]
+        k = int(np.argmin((rr - np.median(rr)) ** 2 / 100 + (vv - np.median(vv)) ** 2))
+        ax.text(rr[k], vv[k], r, ha="center", va="center", fontsize=13, weight="bold",
+                bbox=dict(boxstyle="round,pad=0.2", fc="white", ec="0.4", alpha=0.85))
+    handles = draw_lines(ax, lines)
+    handles += [Patch(facecolor=REGION_COLOURS.get(r, "#FFF"), edgecolor="0.5",
+                      label=f"region {r}") for r in names]
+    ax.legend(handles=handles, loc="upper left", ncol=2)
+    phi10 = lines.get("phi10_deg")
+    extra = f" (φ10 = {phi10:.1f}°)" if isinstance(phi10, (int, float)) else ""
+    _axes_rv(ax, title + extra)
+    return fig
+
+
+def overlay_figure(entries: list[tuple[str, dict]], title: str):
+    """Characteristic lines of several variants on one chart: colour = variant,
+    line style = line (φ10 solid, δ0 dashed, τ0 dash-dot, ξ1 dotted)."""
+    from matplotlib.lines import Line2D
+
+    fig, ax = plt.subplots(figsize=(8.4, 5.4))
+    seen = set()
+    for i, (_, lines) in enumerate(entries):
+        colour = OKABE[i % len(OKABE)]
+        for name in ("phi10", "delta0", "tau0", "xi1"):
+            for poly in lines.get("lines", {}).get(name) or []:
+                pts = np.asarray(poly, dtype=float)
+                if pts.ndim != 2 or len(pts) < 2:
+                    continue
+                seen.add(name)
+                ax.plot(pts[:, 0], pts[:, 1], color=colour, ls=LINE_STYLE[name]["ls"], lw=1.8)
+    variants = [Line2D([], [], color=OKABE[i % len(OKABE)], lw=6, label=tex_safe(label))
+                for i, (label, _) in enumerate(entries)]
+    styles = [Line2D([], [], color="0.2", ls=LINE_STYLE[n]["ls"], lw=1.8,
+                     label=rd.LINE_NAMES[n]) for n in ("phi10", "delta0", "tau0", "xi1")
+              if n in seen]
+    leg = ax.legend(handles=variants, loc="upper left", title="variant", fontsize=7)
+    ax.add_artist(leg)
+    if styles:
+        ax.legend(handles=styles, loc="lower right", title="line", fontsize=7,
+                  handlelength=3.5)
+    _axes_rv(ax, title)
+    return fig
+
+
+def torque_parts_figure(blocks: list[dict], title: str):
+    """Signed stacked bars of the seven steering-torque parts vs speed, one panel per radius;
+    the black line with dots is the total torque the rider applies."""
+    fig, axes = plt.subplots(len(blocks), 1, figsize=(9, 3.0 * len(blocks)), squeeze=False)
+    colours = OKABE[:7]
+    for ax, b in zip(axes[:, 0], blocks, strict=True):
+        speeds = np.asarray(b["speeds"], float)
+        if speeds.size == 0:
+            ax.text(0.5, 0.5, "no valid state at this radius", transform=ax.transAxes,
+                    ha="center")
+            ax.set_title(f"R$_c$ = {b['radius']:g} m")
+            continue
+        width = 0.8 * (np.min(np.diff(speeds)) if speeds.size > 1 else 4.0)
+        pos, neg = np.zeros_like(speeds), np.zeros_like(speeds)
+        for (key, label), c in zip(rd.TORQUE_PARTS, colours, strict=True):
+            v = np.asarray(b["parts"][key], float)
+            bottom = np.where(v >= 0, pos, neg)
+            ax.bar(speeds, v, width, bottom=bottom, color=c, label=label, edgecolor="white",
+                   linewidth=0.3)
+            pos += np.where(v >= 0, v, 0)
+            neg += np.where(v < 0, v, 0)
+        ax.plot(speeds, b["total"], "k-o", ms=3, lw=1.4, label="total τ")
+        ax.axhline(0, color="k", lw=0.6)
+        ax.set_title(f"R$_c$ = {b['radius']:g} m")
+        ax.set_xlabel("Speed V (km/h)")
+        ax.set_ylabel("Torque part (N m)")
+    axes[0, 0].legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7)
+    fig.suptitle(tex_safe(title), fontsize=10)
+    return fig
+
+
+def bars_figure(labels: list[str], values: list[float | None], ylabel: str, title: str,
+                ref: list[float | None] | None = None, ref_label: str = "thesis"):
+    fig, ax = plt.subplots(figsize=(7.5, 3.8))
+    x = np.arange(len(labels))
+    vals = [np.nan if v is None else v for v in values]
+    w = 0.38 if ref else 0.6
+    ax.bar(x - (w / 2 if ref else 0), vals, w, color=OKABE[0], label="this model")
+    if ref:
+        ax.bar(x + w / 2, [np.nan if v is None else v for v in ref], w, color=OKABE[4],
+               label=ref_label)
+        ax.legend()
+    for xi, v in zip(x, vals, strict=True):
+        if np.isfinite(v):
+            ax.text(xi - (w / 2 if ref else 0), v, f"{v:.1f}", ha="center", va="bottom",
+                    fontsize=7)
+    ax.set_xticks(x, [tex_safe(s) for s in labels], rotation=15, ha="right")
+    ax.set_ylabel(ylabel)
+    ax.set_title(tex_safe(title))
+    return fig
+
+
+def sweep_figure(xs, series: dict[str, list], xlabel: str, ylabel: str, title: str):
+    fig, ax = plt.subplots(figsize=(7.5, 4.0))
+    for i, (label, ys) in enumerate(series.items()):
+        ys = [np.nan if v is None else v for v in ys]
+        ax.plot(xs, ys, "-o", color=OKABE[i % len(OKABE)], label=tex_safe(label), ms=4)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(tex_safe(title))
+    ax.axvline(0, color="0.5", lw=0.6)
+    ax.legend()
+    return fig
