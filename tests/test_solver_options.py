@@ -1,0 +1,55 @@
+"""Model options: geometry thesis/exact, equations printed/appendix, the N0 calibration."""
+
+import numpy as np
+import pytest
+
+from solver import load_vehicle, phi10, solve
+from solver.geometry import _exact_front, exact_geometry, exact_pitch
+
+
+@pytest.fixture(scope="module")
+def gk():
+    return load_vehicle("grand_king")
+
+
+def test_default_nominal_load_is_the_grand_king_calibration(gk):
+    # N0 is the one parameter fixed on a published number (thesis 4-2: phi10 = 24.4 deg)
+    assert phi10(gk) == pytest.approx(24.4, abs=0.02)
+
+
+def test_exact_geometry_keeps_both_tyres_on_the_ground(gk):
+    phi = np.radians(np.array([0.0, 10.0, 25.0, 40.0]))
+    delta = np.radians(np.array([0.0, 5.0, -3.0, 20.0]))
+    mu = exact_pitch(gk.params, phi, delta)
+    contact = _exact_front(gk.params, phi, delta, mu)[4]
+    np.testing.assert_allclose(contact[:, 2], 0.0, atol=1e-12)
+    assert mu[0] == pytest.approx(0.0, abs=1e-12)
+    assert np.all(np.abs(np.degrees(mu)) < 2.0)
+
+
+def test_exact_upright_contact_is_the_wheelbase(gk):
+    geom = exact_geometry(gk, np.zeros(1), np.zeros(1))
+    assert geom.dX[0] == pytest.approx(gk["p"], abs=1e-12)
+    assert geom.dY[0] == pytest.approx(0.0, abs=1e-12)
+    # Q lies on the steering axis: the table's b_q agrees with p, a_n (normal trail), caster
+    assert geom.Q[0, 0] == pytest.approx(gk["b_q"], abs=1e-3)
+
+
+def test_appendix_equations_flip_the_tyre_moment_part(gk):
+    printed = solve(gk, roll_deg=15.0, radius_m=30.0).record(0)
+    appendix = solve(gk, roll_deg=15.0, radius_m=30.0, equations="appendix").record(0)
+    # the appendix also feeds the roll to the front tyre, so the states differ slightly;
+    # the tyre-moment part changes sign, the rest stays close
+    assert np.sign(appendix["tau_tyre_moment"]) == -np.sign(printed["tau_tyre_moment"])
+    assert appendix["tau_normal"] == pytest.approx(printed["tau_normal"], rel=0.05)
+    assert appendix["speed_kmh"] == pytest.approx(printed["speed_kmh"], rel=0.02)
+
+
+def test_rear_d0_typo_inflates_rear_slip_by_the_load_ratio(gk):
+    clean = solve(gk, roll_deg=10.0, radius_m=60.0, equations="appendix").record(0)
+    typo = solve(gk, roll_deg=10.0, radius_m=60.0, equations="appendix",
+                 rear_d0_typo=True).record(0)
+    ratio = typo["slip_rear_deg"] / clean["slip_rear_deg"]
+    load_ratio = clean["forces"]["N_r"] / clean["forces"]["N_f"]
+    assert ratio == pytest.approx(load_ratio, rel=0.15)
+    assert typo["slip_front_deg"] == pytest.approx(clean["slip_front_deg"], rel=0.02)
