@@ -95,33 +95,45 @@ def tyre_moment_coefficients(geom, phi, lam_f, lam_r, tf, tr):
 
 
 def balance_system(vehicle, geom, pl, phi, lam_f, lam_r, tf, tr):
-    """A y = b: three forces (3.27)-(3.29) and three moments about C (3.31)-(3.33)."""
+    """A y = b: three forces (3.27)-(3.29) and three moments about C (3.31)-(3.33).
+
+    Columns: N_f (with S_f = mu_f N_f and the moments M_yf, M_Tz), N_r, F_f, F_r, S_r and
+    psi_n^2 (all inertial terms). The contact points lie in the road plane (z = 0), which
+    leaves the moment columns of the tyre forces in the short closed forms filled in below.
+    """
     v = vehicle.params
     m_r, m_f, mu_f = vehicle.rear.mass, v["m_f"], v["mu_f"]
     k = tyre_moment_coefficients(geom, phi, lam_f, lam_r, tf, tr)
-    one = np.ones(phi.shape)[..., None]
-    front_N = Z * one + mu_f * pl.e_lon                    # N_f k + S_f e_lon, S_f = mu_f N_f
-    columns_force = [front_N, Z * one, pl.e_lat, Y * one, X * one]
-    columns_moment = [
-        cross(pl.r_Pf, front_N) + k["My_f"] * pl.e_lat + k["Mz_f_N"][..., None] * Z,
-        cross(pl.r_Pr, Z * one) + k["My_r"] * Y + k["Mz_r_N"][..., None] * Z,
-        cross(pl.r_Pf, pl.e_lat) + k["Mz_f_F"][..., None] * Z,
-        cross(pl.r_Pr, Y * one) + k["Mz_r_F"][..., None] * Z,
-        cross(pl.r_Pr, X * one),
-    ]
+    n = phi.shape[0]
+    cD, sD = pl.e_lon[:, 0], pl.e_lon[:, 1]
+    xf, yf = pl.r_Pf[:, 0], pl.r_Pf[:, 1]
+    xr, yr = pl.r_Pr[:, 0], pl.r_Pr[:, 1]
+    A = np.zeros((n, 6, 6))
+    # N_f: force (mu cD, mu sD, 1); moment r_Pf x that + M_yf e_lat + M_zf,N k
+    A[:, 0, 0], A[:, 1, 0], A[:, 2, 0] = mu_f * cD, mu_f * sD, 1.0
+    A[:, 3, 0] = yf - k["My_f"] * sD
+    A[:, 4, 0] = -xf + k["My_f"] * cD
+    A[:, 5, 0] = mu_f * (xf * sD - yf * cD) + k["Mz_f_N"]
+    # N_r
+    A[:, 2, 1] = 1.0
+    A[:, 3, 1], A[:, 4, 1], A[:, 5, 1] = yr, -xr + k["My_r"], k["Mz_r_N"]
+    # F_f along e_lat = (-sD, cD, 0)
+    A[:, 0, 2], A[:, 1, 2] = -sD, cD
+    A[:, 5, 2] = xf * cD + yf * sD + k["Mz_f_F"]
+    # F_r along Y, S_r along X (rear heading)
+    A[:, 1, 3], A[:, 5, 3] = 1.0, xr + k["Mz_r_F"]
+    A[:, 0, 4], A[:, 5, 4] = 1.0, -yr
     acc = m_r * centripetal(pl.omega, pl.r_Gr) + m_f * centripetal(pl.omega, pl.r_Gf)
     front_body, front_spin = front_inertial_moment(pl, geom, m_f, v["I_wf"],
                                                    vehicle.front_tensor())
     rear = (cross(pl.r_Gr, m_r * centripetal(pl.omega, pl.r_Gr))
             + body_rate_of_momentum(pl.omega, geom.R_r, vehicle.rear.inertia_array)
             + cross(pl.omega, v["I_wr"] * pl.spin_r[..., None] * geom.axle_r))
-    columns_force.append(-acc)
-    columns_moment.append(-(rear + front_body + front_spin))
-    A = np.concatenate([np.stack(columns_force, axis=-1), np.stack(columns_moment, axis=-1)],
-                       axis=-2)
-    weight = (m_r + m_f) * pl.gravity
-    weight_moment = cross(pl.r_Gr, m_r * pl.gravity) + cross(pl.r_Gf, m_f * pl.gravity)
-    b = -np.concatenate([weight, weight_moment], axis=-1)
+    A[:, :3, 5] = -acc
+    A[:, 3:, 5] = -(rear + front_body + front_spin)
+    b = np.empty((n, 6))
+    b[:, :3] = -(m_r + m_f) * pl.gravity
+    b[:, 3:] = -(cross(pl.r_Gr, m_r * pl.gravity) + cross(pl.r_Gf, m_f * pl.gravity))
     return A, b
 
 
