@@ -3,6 +3,7 @@
 # Everything here runs when Snakemake parses the workflow, so bad input stops the run before any
 # job starts, with one line naming the file, the key, the value and what was expected.
 
+import difflib
 import json
 import math
 import re
@@ -18,7 +19,11 @@ ROOT = Path(workflow.basedir)
 if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))  # the solver/ next to this Snakefile is the one tracked below
 
-CONFIG_FILE = str(workflow.configfiles[-1]) if workflow.configfiles else "config/config.yaml"
+# The file a bad key came from: the last --configfile if given, else the Snakefile's default.
+_CONFIG_FILES = list(workflow.overwrite_configfiles or []) or list(workflow.configfiles)
+CONFIG_FILE = str(_CONFIG_FILES[-1]) if _CONFIG_FILES else "config/config.yaml"
+if Path(CONFIG_FILE).is_absolute() and Path(CONFIG_FILE).is_relative_to(Path.cwd()):
+    CONFIG_FILE = str(Path(CONFIG_FILE).relative_to(Path.cwd()))
 CONFIG_SCHEMA = ROOT / "workflow/schemas/config.schema.yaml"
 VEHICLE_SCHEMA = ROOT / "workflow/schemas/vehicle.schema.yaml"
 SAFE_ID = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_.-]*$")
@@ -52,6 +57,14 @@ def _expected(error):
     return error.message
 
 
+def dotted(path):
+    """['a', 'b', 0] -> 'a.b[0]'."""
+    out = ""
+    for part in path:
+        out += f"[{part}]" if isinstance(part, int) else (f".{part}" if out else str(part))
+    return out
+
+
 def check_schema(data, schema_path, file):
     """Validate `data` with a JSON schema; on error stop with one line (file, key, value)."""
     schema = yaml.safe_load(Path(schema_path).read_text())
@@ -59,19 +72,24 @@ def check_schema(data, schema_path, file):
         jsonschema.Draft202012Validator(schema).iter_errors(data)
     )
     if error is not None:
-        path = [str(p) for p in error.absolute_path]
+        path = list(error.absolute_path)
         if error.validator == "required":
             missing = re.findall(r"'([^']+)' is a required property", error.message)
-            key = ".".join(path + missing[:1])
+            key = dotted(path + missing[:1])
             raise PipelineInputError(f"{file}: key '{key}' is missing: expected it to be set")
         if error.validator in ("additionalProperties", "propertyNames"):
             extra = re.findall(r"'([^']+)'", error.message)
-            key = ".".join(path + extra[:1])
+            known = sorted((error.schema.get("properties") or {}) if isinstance(
+                error.schema, dict) else [])
+            hint = f"one of: {', '.join(known)}" if known else "a documented key"
+            close = difflib.get_close_matches(extra[0], known, n=1) if extra and known else []
+            if close:
+                hint = f"'{close[0]}' or another of: {', '.join(known)}"
             raise PipelineInputError(
-                f"{file}: key '{key}' is not known: expected one of the keys documented in "
-                f"{Path(schema_path).name}"
+                f"{file}: key '{dotted(path + extra[:1])}' is not known: expected {hint} "
+                f"(see {Path(schema_path).name})"
             )
-        fail(file, ".".join(path) or "(top level)", error.instance, _expected(error))
+        fail(file, dotted(path) or "(top level)", error.instance, _expected(error))
     validate(data, str(schema_path), set_default=True)
 
 
@@ -363,7 +381,8 @@ def _check_with_solver():
             raise PipelineInputError(str(exc))
     for vid, rec in VARIANTS.items():
         try:
-            build_variant(loaded[rec["vehicle"]], rec["spec"])
+            built = build_variant(loaded[rec["vehicle"]], rec["spec"])
+            rec["notes"] = [str(n) for n in getattr(built, "notes", ())]
         except InputError as exc:
             raise PipelineInputError(
                 f"{exc} (variant '{vid}' from {CONFIG_FILE} key '{rec['config_key']}')"
@@ -379,7 +398,7 @@ SOLVE = {
 }
 MANIFEST = [
     {k: rec[k] for k in ("id", "study", "studies", "vehicle", "label", "spec", "bank_deg",
-                         "geometry", "equations")}
+                         "geometry", "equations", "notes")}
     for rec in VARIANTS.values()
 ]
 SOLVER_SOURCES = sorted(

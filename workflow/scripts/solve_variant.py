@@ -16,9 +16,11 @@ options = {"bank_deg": job["bank_deg"], "geometry": job["geometry"],
            "equations": job["equations"]}
 
 veh = build_variant(load_vehicle(job["vehicle_file"]), job["spec"])
+# phi10: the largest valid roll at R = 10 m; passed on so solve() need not compute it again.
+f10 = float(phi10(veh, **options))
 roll2d, radius2d = np.meshgrid(np.asarray(grid["roll_deg"], float),
                                np.asarray(grid["radius_m"], float), indexing="ij")
-table = solve(veh, roll_deg=roll2d, radius_m=radius2d, **options).table()
+table = solve(veh, roll_deg=roll2d, radius_m=radius2d, phi10_deg=f10, **options).table()
 columns = {k: np.asarray(table[k]).ravel() for k in SCALAR_FIELDS}
 
 # Sorted by roll then radius (CONTRACT); the (ij) meshgrid already is, this makes it explicit.
@@ -26,12 +28,12 @@ order = np.lexsort((columns["radius_m"], columns["roll_deg"]))
 lib.write_csv(sm.output.map, list(SCALAR_FIELDS),
               zip(*(columns[k][order] for k in SCALAR_FIELDS), strict=True))
 
-# phi10: the largest valid roll at R = 10 m (solver), drawn as states solved at that roll.
-f10 = float(phi10(veh, **options))
+# The phi10 line: states solved at roll = phi10 over the radius grid.
 radii = np.asarray(grid["radius_m"], float)
 phi_states = None
 if np.isfinite(f10):
-    line = solve(veh, roll_deg=np.full(radii.shape, f10), radius_m=radii, **options).table()
+    line = solve(veh, roll_deg=np.full(radii.shape, f10), radius_m=radii, phi10_deg=f10,
+                 **options).table()
     ok = np.asarray(line["converged"], bool) & np.isfinite(np.asarray(line["speed_kmh"], float))
     phi_states = (radii, np.asarray(line["speed_kmh"], float), np.full(radii.shape, f10), ok)
 

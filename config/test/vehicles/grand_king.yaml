@@ -1,0 +1,1 @@
+../../vehicles/grand_king.yaml

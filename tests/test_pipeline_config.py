@@ -1,0 +1,104 @@
+"""Bad input stops Snakemake before any job: one line naming file, key, value, expectation."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from conftest import TINY, make_workdir, snakemake
+
+
+def edit(path: Path, old: str, new: str) -> None:
+    text = path.read_text()
+    assert old in text, (path, old)
+    path.write_text(text.replace(old, new, 1))
+
+
+def cfg(old, new):
+    return lambda wd: edit(wd / TINY, old, new)
+
+
+def vehicle(old, new, name="gtr.yaml"):
+    def apply(wd):
+        path = wd / "config/test/vehicles" / name
+        text = path.read_text()
+        assert old in text
+        path.unlink()  # the copy may be a symlink's target copy; write a plain file
+        path.write_text(text.replace(old, new, 1))
+    return apply
+
+
+def add_file(name, text):
+    return lambda wd: (wd / "config/test/vehicles" / name).write_text(text)
+
+
+def copy_vehicle(name, replace=None):
+    def apply(wd):
+        text = (wd / "config/test/vehicles/gtr.yaml").read_text()
+        if replace:
+            text = text.replace(*replace)
+        (wd / "config/test/vehicles" / name).write_text(text)
+    return apply
+
+
+CASES = {
+    "missing vehicle": (cfg("base: grand_king\n  parameters", "base: nobike\n  parameters"),
+                        [TINY, "perturbation.base", '"nobike"', "vehicle file"]),
+    "inverted grid": (cfg('roll_deg: "0:25:5"', 'roll_deg: "0:30:-0.5"'),
+                      [TINY, "maps.roll_deg", '"0:30:-0.5"', "step > 0"]),
+    "empty grid": (cfg('radius_m: "10:150:20"', 'radius_m: "150:10:20"'),
+                   [TINY, "maps.radius_m", '"150:10:20"', "stop >= start"]),
+    "roll at 90": (cfg('roll_deg: "0:25:5"', 'roll_deg: "0:90:5"'),
+                   [TINY, "maps.roll_deg", '"0:90:5"', "< 90"]),
+    "radius zero": (cfg('radius_m: "10:150:20"', 'radius_m: "0:150:20"'),
+                    [TINY, "maps.radius_m", '"0:150:20"', "> 0"]),
+    "not a grid": (cfg('radius_m: "10:150:20"', 'radius_m: "10-150"'),
+                   [TINY, "maps.radius_m", '"10-150"', "start:stop:step"]),
+    "factor zero": (cfg("factors: [0.8, 1.2]", "factors: [0, 1.2]"),
+                    [TINY, "perturbation.factors[0]", "0", "> 0"]),
+    "factor negative": (cfg("factors: [0.8, 1.2]", "factors: [0.8, -1.2]"),
+                        [TINY, "perturbation.factors[1]", "-1.2", "> 0"]),
+    "unknown parameter": (cfg("parameters: [p]", "parameters: [wheelbase]"),
+                          [TINY, "perturbation.parameters[0]", '"wheelbase"', "one of"]),
+    "unknown config key": (cfg("line_radii_m:", "line_radius_m:"),
+                           [TINY, "line_radius_m", "not known", "line_radii_m"]),
+    "bank out of range": (cfg("bank_deg: 10", "bank_deg: 60"),
+                          [TINY, "camber.bank_deg", "60", "(-45, 45)"]),
+    "unknown body": (cfg("remove: [engine, rear_rim]", "remove: [engine, rim]"),
+                     [TINY, "powertrain.variants.ev.remove[1]", '"rim"', "powertrain.bodies"]),
+    "vehicle YAML syntax": (vehicle("m_f: 11.0", "m_f: [11.0"),
+                            ["config/test/vehicles/gtr.yaml", "line", "YAML"]),
+    "vehicle missing key": (vehicle("m_f: 11.0\n", ""),
+                            ["config/test/vehicles/gtr.yaml", "m_f", "missing"]),
+    "vehicle unknown key": (vehicle("m_f: 11.0", "m_ff: 11.0"),
+                            ["config/test/vehicles/gtr.yaml", "m_ff"]),
+    "vehicle string number": (vehicle("m_f: 11.0", "m_f: eleven"),
+                              ["config/test/vehicles/gtr.yaml", "m_f", '"eleven"']),
+    "vehicle zero mass": (vehicle("m_f: 11.0", "m_f: 0"),
+                          ["config/test/vehicles/gtr.yaml", "m_f", "0", "> 0"]),
+    "duplicate name": (copy_vehicle("gtr2.yaml"),
+                       ["config/test/vehicles/gtr2.yaml", "name", "Yamaha GTR FI 125"]),
+    "unsafe file id": (copy_vehicle("bad id.yaml", ("name: Yamaha", "name: Other")),
+                       ["bad id.yaml", "unsafe"]),
+}
+
+
+@pytest.mark.parametrize("case", sorted(CASES))
+def test_bad_input_stops_before_any_job(case, tmp_path):
+    wd = make_workdir(tmp_path / "wd")
+    sentinel = wd / "results/tables/comparison.csv"
+    sentinel.parent.mkdir(parents=True)
+    sentinel.write_text("earlier result\n")
+    before = sorted(p.relative_to(wd) for p in (wd / "results").rglob("*"))
+    change, expected = CASES[case]
+    change(wd)
+    proc = snakemake(wd, "-n" if case.startswith("vehicle") else "--forceall")
+    out = proc.stdout + proc.stderr
+    assert proc.returncode != 0, out
+    errors = [line for line in out.splitlines() if line.startswith("Error: ")]
+    assert len(errors) == 1, out
+    for part in expected:
+        assert part in errors[0], (part, errors[0])
+    assert "Traceback" not in out and 'File "' not in out, out
+    assert sorted(p.relative_to(wd) for p in (wd / "results").rglob("*")) == before
+    assert sentinel.read_text() == "earlier result\n"

@@ -1,0 +1,94 @@
+"""End to end: the tiny config (coarse grid, two vehicles) through the whole pipeline."""
+
+from __future__ import annotations
+
+import csv
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+from conftest import REPO, snakemake
+
+pytestmark = pytest.mark.slow
+
+
+def read_csv(path: Path) -> list[dict]:
+    with open(path, newline="", encoding="utf-8") as fh:
+        return list(csv.DictReader(fh))
+
+
+def test_every_output_exists_and_is_not_empty(tiny_run):
+    manifest = json.loads((tiny_run / "results/manifest.json").read_text())
+    ids = [v["id"] for v in manifest]
+    assert len(ids) == len(set(ids))
+    for v in manifest:
+        assert set(v) >= {"id", "study", "vehicle", "label", "spec", "bank_deg", "geometry",
+                          "equations"}
+        for path in (f"results/maps/{v['id']}.csv", f"results/lines/{v['id']}.json",
+                     f"results/tables/regions_{v['id']}.csv"):
+            assert (tiny_run / path).stat().st_size > 0, path
+    for name in ("comparison", "perturbation", "powertrain", "posture", "camber", "options",
+                 "validation"):
+        rows = read_csv(tiny_run / f"results/tables/{name}.csv")
+        assert rows, name
+        meta = json.loads((tiny_run / f"results/tables/{name}.meta.json").read_text())
+        assert meta["caption"]
+    studies = {v["study"] for v in manifest}
+    assert studies >= {"comparison", "perturbation", "powertrain", "posture", "camber", "options"}
+    # Every vehicle of the directory appears with and without rider.
+    assert {"grand_king", "grand_king-empty", "gtr", "gtr-empty"} <= set(ids)
+
+
+def test_maps_follow_the_contract(tiny_run):
+    import sys
+
+    sys.path.insert(0, str(tiny_run))
+    from solver import SCALAR_FIELDS
+
+    rows = read_csv(tiny_run / "results/maps/grand_king.csv")
+    assert list(rows[0]) == list(SCALAR_FIELDS)
+    assert len(rows) == 6 * 8  # roll 0:25:5 x radius 10:150:20
+    keys = [(float(r["roll_deg"]), float(r["radius_m"])) for r in rows]
+    assert keys == sorted(keys)
+    assert {r["valid"] for r in rows} <= {"True", "False"}
+    # Physics sanity: at a fixed radius the speed grows with roll over the valid states.
+    for radius in {k[1] for k in keys}:
+        speeds = [float(r["speed_kmh"]) for r in rows
+                  if float(r["radius_m"]) == radius and r["valid"] == "True"]
+        assert len(speeds) >= 2
+        assert np.all(np.diff(speeds) > 0), (radius, speeds)
+
+
+def test_lines_and_regions(tiny_run):
+    lines = json.loads((tiny_run / "results/lines/grand_king.json").read_text())
+    assert lines["variant"] == "grand_king"
+    assert set(lines["lines"]) == {"phi10", "delta0", "tau0", "xi1"}
+    assert 0 < lines["phi10_deg"] < 90
+    for polylines in lines["lines"].values():
+        for poly in polylines:
+            assert all(len(p) == 2 and p[0] > 0 and p[1] >= 0 for p in poly)
+    regions = read_csv(tiny_run / "results/tables/regions_grand_king.csv")
+    assert [r["name"] for r in regions if r["kind"] == "region"] == [
+        "I", "II", "III", "IV", "I'", "I''"]
+    assert sum(int(r["count"]) for r in regions if r["kind"] == "region") == 48
+
+
+def test_validation_covers_every_published_row(tiny_run):
+    thesis = yaml.safe_load((REPO / "workflow/resources/thesis_values.yaml").read_text())
+    rows = read_csv(tiny_run / "results/tables/validation.csv")
+    assert list(rows[0]) == ["case", "thesis", "ours", "unit", "difference"]
+    cases = {r["case"] for r in rows}
+    assert {s["case"] for s in thesis["scalars"]} <= cases
+    n_regions = sum(2 * len(q) for t in thesis["regions"] for q in t["rows"].values())
+    assert len(rows) == len(thesis["scalars"]) + 4 * len(thesis["effects"]) + n_regions
+    by_case = {r["case"]: r for r in rows}
+    gk = by_case["phi10 Grand King"]
+    assert abs(float(gk["ours"]) - float(gk["thesis"]) - float(gk["difference"])) < 1e-6
+
+
+def test_nothing_to_do_after_a_complete_run(tiny_copy):
+    proc = snakemake(tiny_copy, "-n")
+    assert proc.returncode == 0, proc.stderr
+    assert "Nothing to be done" in proc.stdout + proc.stderr

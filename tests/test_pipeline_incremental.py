@@ -1,0 +1,80 @@
+"""Dry runs after a complete tiny run: each edit reruns exactly what depends on it."""
+
+from __future__ import annotations
+
+import re
+import time
+from pathlib import Path
+
+import pytest
+from conftest import snakemake
+
+pytestmark = pytest.mark.slow
+
+
+def planned(workdir: Path) -> set[str]:
+    """Jobs a dry run would execute, as 'rule' or 'rule:variant' strings."""
+    proc = snakemake(workdir, "-n")
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    jobs = set()
+    for block in re.split(r"\n(?=(?:local)?rule \w+:)", proc.stdout):
+        m = re.match(r"(?:local)?rule (\w+):", block.strip())
+        if not m or m.group(1) == "all":
+            continue
+        wc = re.search(r"wildcards: (?:variant|study)=([^\s,]+)", block)
+        jobs.add(m.group(1) + (f":{wc.group(1)}" if wc else ""))
+    return jobs
+
+
+def solves(jobs: set[str]) -> set[str]:
+    return {j.split(":", 1)[1] for j in jobs if j.startswith("solve_variant:")}
+
+
+def touch_later(path: Path, text: str) -> None:
+    time.sleep(0.01)
+    path.write_text(text)
+
+
+def test_adding_a_vehicle_reruns_only_its_jobs(tiny_copy):
+    src = (tiny_copy / "config/vehicles/gtr.yaml").read_text()
+    touch_later(tiny_copy / "config/test/vehicles/newbike.yaml",
+                src.replace("name: Yamaha GTR FI 125", "name: New Bike"))
+    jobs = planned(tiny_copy)
+    assert solves(jobs) == {"newbike", "newbike-empty"}
+    assert jobs - {"solve_variant:newbike", "solve_variant:newbike-empty"} <= {
+        "comparison_table", "validation_table", "manifest"}
+    assert "comparison_table" in jobs
+
+
+def test_editing_one_vehicle_reruns_only_that_vehicle(tiny_copy):
+    path = tiny_copy / "config/test/vehicles/gtr.yaml"
+    touch_later(path, path.read_text().replace("m_f: 11.0", "m_f: 11.5"))
+    jobs = planned(tiny_copy)
+    assert solves(jobs) == {"gtr", "gtr-empty", "gtr-ev"}
+    assert not any("grand_king" in j for j in jobs)
+    assert "posture_table" not in jobs
+
+
+def test_editing_the_solver_reruns_every_solve(tiny_copy):
+    path = tiny_copy / "solver/__init__.py"
+    touch_later(path, path.read_text() + "\n")
+    jobs = planned(tiny_copy)
+    manifest = (tiny_copy / "results/manifest.json").read_text()
+    ids = set(re.findall(r'"id": "([^"]+)"', manifest))
+    assert solves(jobs) == ids
+
+
+def test_a_label_change_reruns_no_solve(tiny_copy):
+    path = tiny_copy / "config/test/tiny.yaml"
+    touch_later(path, path.read_text().replace('"Rider leaning 15 deg into the turn"',
+                                               '"Rider hanging off"'))
+    jobs = planned(tiny_copy)
+    assert solves(jobs) == set()
+    assert "manifest" in jobs and "posture_table" in jobs
+
+
+def test_a_grid_change_reruns_every_solve(tiny_copy):
+    path = tiny_copy / "config/test/tiny.yaml"
+    touch_later(path, path.read_text().replace('"10:150:20"', '"10:150:10"'))
+    jobs = planned(tiny_copy)
+    assert len(solves(jobs)) == len(list((tiny_copy / "results/maps").glob("*.csv")))
