@@ -15,26 +15,12 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
-from test_report_fixtures import EVIL_NAME, make_figures, make_results, render
+from test_report_fixtures import CHAPTERS, EVIL_NAME, make_figures, render
+
+pytest_plugins = ["test_report_fixtures"]  # the shared `synth` fixture
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "workflow" / "scripts"))
-
-CHAPTERS = ["Summary", "Model and assumptions", "Characteristics of", "Design parameters",
-            "Vehicle comparison", "EV and hybrids", "Rider posture", "Road camber",
-            "Where the torque comes from", "Validation", "Reproducibility"]
-
-
-@pytest.fixture(scope="module")
-def synth(tmp_path_factory):
-    root = tmp_path_factory.mktemp("report")
-    results, cfg, vdir = make_results(root)
-    make_figures(results)
-    out = root / "report.html"
-    stats = render(results, cfg, vdir, out)
-    return {"root": root, "results": results, "cfg": cfg, "vdir": vdir, "out": out,
-            "html": out.read_text(encoding="utf-8"), "stats": stats}
-
 
 def test_every_chapter_in_order(synth):
     heads = re.findall(r'<h2 id="[^"]+" class="chapter[^"]*"><span class="num">[^<]+</span> '
@@ -92,13 +78,15 @@ def test_every_validation_row_and_each_disagreement_explained(synth):
     rows = pd.read_csv(synth["results"] / "tables" / "validation.csv", keep_default_na=False)
     for case in rows["case"]:
         assert f"<th>{htmlmod.escape(case, quote=True).replace('&quot;', '&#34;')}</th>" in h
-    section = h.split('id="sec-disagreements"')[1].split("</dl>")[0]
+    section = h.split('id="sec-disagreements"')[1].split('id="sec-options-effect"')[0]
     flagged = ["phi10 " + EVIL_NAME, "Table 4-7 p x1.2: torque",
                "Table 4-4 Motorcycle 1, II: V max"]
     for case in flagged:
         assert htmlmod.escape(case, quote=True).replace("&quot;", "&#34;") in section
     assert "Table 4-7 p x1.2: tau0 line" not in section  # agreement needs no explanation
-    assert section.count('class="todo"') == 3
+    notes = section.count('<div class="note')
+    assert 1 <= notes <= 3  # one paragraph per distinct explanation
+    assert "TODO" in section  # unexplained cases are marked, never silently passed
 
 
 def test_summary_numbers_come_from_the_data(synth):

@@ -11,6 +11,7 @@ import json
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 FIELDS = (
     "roll_deg radius_m speed_kmh speed_mps yaw_rate steer_deg kinematic_steer_deg "
@@ -20,6 +21,9 @@ FIELDS = (
     "region"
 ).split()
 
+CHAPTERS = ["Summary", "Model and assumptions", "Characteristics of", "Design parameters",
+            "Vehicle comparison", "EV and hybrids", "Rider posture", "Road camber",
+            "Where the torque comes from", "Validation", "Reproducibility"]
 EVIL_NAME = '<b>x</b> & "y"'
 
 VEHICLE_YAML = """name: {name}
@@ -278,3 +282,15 @@ def render(results: Path, config_file: Path, vehicles_dir: Path, out: Path) -> d
     html, stats = render_report.build(results, config_file, vehicles_dir)
     render_report.write(html, out)
     return stats
+
+
+@pytest.fixture(scope="session")
+def synth(tmp_path_factory):
+    """One synthetic results tree with its figures and rendered report, shared by the tests."""
+    root = tmp_path_factory.mktemp("report")
+    results, cfg, vdir = make_results(root)
+    make_figures(results)
+    out = root / "report.html"
+    stats = render(results, cfg, vdir, out)
+    return {"root": root, "results": results, "cfg": cfg, "vdir": vdir, "out": out,
+            "html": out.read_text(encoding="utf-8"), "stats": stats}

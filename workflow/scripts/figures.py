@@ -188,6 +188,9 @@ def chart_figure(df, lines: dict, title: str):
     handles = draw_lines(ax, lines)
     handles += [Patch(facecolor=REGION_COLOURS.get(r, "#FFF"), edgecolor="0.5",
                       label=f"region {r}") for r in names]
+    top = float(np.nanmax(df["roll_deg"])) if len(df) else 0.0
+    handles.append(Patch(facecolor="white", edgecolor="0.5",
+                         label=f"not computed (φ > {top:g}°)"))
     ax.legend(handles=handles, loc="upper left", ncol=2)
     phi10 = lines.get("phi10_deg")
     extra = f" (φ10 = {phi10:.1f}°)" if isinstance(phi10, (int, float)) else ""
@@ -195,23 +198,28 @@ def chart_figure(df, lines: dict, title: str):
     return fig
 
 
-def overlay_figure(entries: list[tuple[str, dict]], title: str):
-    """Characteristic lines of several variants on one chart: colour = variant,
-    line style = line (φ10 solid, δ0 dashed, τ0 dash-dot, ξ1 dotted)."""
+def overlay_figure(entries: list[tuple[str, dict]], title: str, base: str | None = None):
+    """Characteristic lines of several variants on one chart: colour = variant (the base
+    variant, labelled `base`, in black), line style = line (φ10 solid, δ0 dashed, τ0 dash-dot,
+    ξ1 dotted)."""
     from matplotlib.lines import Line2D
 
     fig, ax = plt.subplots(figsize=(8.4, 5.4))
     seen = set()
+    palette = iter(OKABE[:-1] * 4)
+    colours = ["#000000" if label == base else next(palette) for label, _ in entries]
     for i, (_, lines) in enumerate(entries):
-        colour = OKABE[i % len(OKABE)]
+        colour = colours[i]
         for name in ("phi10", "delta0", "tau0", "xi1"):
             for poly in lines.get("lines", {}).get(name) or []:
                 pts = np.asarray(poly, dtype=float)
                 if pts.ndim != 2 or len(pts) < 2:
                     continue
                 seen.add(name)
-                ax.plot(pts[:, 0], pts[:, 1], color=colour, ls=LINE_STYLE[name]["ls"], lw=1.8)
-    variants = [Line2D([], [], color=OKABE[i % len(OKABE)], lw=6, label=tex_safe(label))
+                ax.plot(pts[:, 0], pts[:, 1], color=colour, ls=LINE_STYLE[name]["ls"],
+                        lw=1.4 if colour == "#000000" else 1.9, zorder=3 if colour == "#000000"
+                        else 2)
+    variants = [Line2D([], [], color=colours[i], lw=6, label=tex_safe(label))
                 for i, (label, _) in enumerate(entries)]
     styles = [Line2D([], [], color="0.2", ls=LINE_STYLE[n]["ls"], lw=1.8,
                      label=rd.LINE_NAMES[n]) for n in ("phi10", "delta0", "tau0", "xi1")
@@ -257,34 +265,40 @@ def torque_parts_figure(blocks: list[dict], title: str):
 
 
 def bars_figure(labels: list[str], values: list[float | None], ylabel: str, title: str,
-                ref: list[float | None] | None = None, ref_label: str = "thesis"):
+                ref: list[float | None] | None = None, label: str = "",
+                ref_label: str = ""):
+    """Bars per label; with `ref`, a second bar beside each (e.g. with rider / empty)."""
     fig, ax = plt.subplots(figsize=(7.5, 3.8))
     x = np.arange(len(labels))
-    vals = [np.nan if v is None else v for v in values]
-    w = 0.38 if ref else 0.6
-    ax.bar(x - (w / 2 if ref else 0), vals, w, color=OKABE[0], label="this model")
+    series = [(values, OKABE[0], label)] + ([(ref, OKABE[4], ref_label)] if ref else [])
+    w = 0.8 / len(series)
+    for k, (vals, colour, name) in enumerate(series):
+        vals = np.array([np.nan if v is None else v for v in vals], float)
+        xs = x + (k - (len(series) - 1) / 2) * w
+        ax.bar(xs, vals, w, color=colour, label=name or None)
+        for xi, v in zip(xs, vals, strict=True):
+            if np.isfinite(v):
+                ax.text(xi, v, f"{v:.1f}", ha="center", va="bottom", fontsize=7)
     if ref:
-        ax.bar(x + w / 2, [np.nan if v is None else v for v in ref], w, color=OKABE[4],
-               label=ref_label)
-        ax.legend()
-    for xi, v in zip(x, vals, strict=True):
-        if np.isfinite(v):
-            ax.text(xi - (w / 2 if ref else 0), v, f"{v:.1f}", ha="center", va="bottom",
-                    fontsize=7)
+        ax.legend(loc="lower right")
     ax.set_xticks(x, [tex_safe(s) for s in labels], rotation=15, ha="right")
     ax.set_ylabel(ylabel)
     ax.set_title(tex_safe(title))
     return fig
 
 
-def sweep_figure(xs, series: dict[str, list], xlabel: str, ylabel: str, title: str):
-    fig, ax = plt.subplots(figsize=(7.5, 4.0))
-    for i, (label, ys) in enumerate(series.items()):
-        ys = [np.nan if v is None else v for v in ys]
-        ax.plot(xs, ys, "-o", color=OKABE[i % len(OKABE)], label=tex_safe(label), ms=4)
-    ax.set_xlabel(xlabel)
-    ax.set_ylabel(ylabel)
-    ax.set_title(tex_safe(title))
-    ax.axvline(0, color="0.5", lw=0.6)
-    ax.legend()
+def sweep_figure(xs, panels: list[tuple[str, dict[str, list]]], xlabel: str, title: str):
+    """One panel per (ylabel, {series label: values}); missing values leave gaps."""
+    fig, axes = plt.subplots(1, len(panels), figsize=(4.6 * len(panels), 3.8), squeeze=False)
+    i = 0
+    for ax, (ylabel, series) in zip(axes[0], panels, strict=True):
+        for label, ys in series.items():
+            ys = [np.nan if v is None else v for v in ys]
+            ax.plot(xs, ys, "-o", color=OKABE[i % len(OKABE)], label=tex_safe(label), ms=4)
+            i += 1
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel(ylabel)
+        ax.axvline(0, color="0.5", lw=0.6)
+        ax.legend(fontsize=7)
+    fig.suptitle(tex_safe(title), fontsize=10)
     return fig

@@ -25,7 +25,8 @@ def _overlay(results, manifest, spec):
     base = rp.base_of(v, manifest)
     entries = ([(_label(base), rd.load_lines(results, base["id"]))] if base else [])
     entries.append((_label(v), rd.load_lines(results, v["id"])))
-    return figures.overlay_figure(entries, f"{_label(v)} against {_label(base) if base else '–'}")
+    return figures.overlay_figure(entries, f"{_label(v)} against {_label(base) if base else '–'}",
+                                  base=_label(base) if base else None)
 
 
 def _perturb(results, manifest, spec):
@@ -38,7 +39,7 @@ def _perturb(results, manifest, spec):
     for f, v in sorted(ordered, key=lambda fv: fv[0]):
         entries.append((f"×{f:g}", rd.load_lines(results, v["id"])))
     name = _label(e["base"]) if e["base"] else e["vehicle"]
-    return figures.overlay_figure(entries, f"{name}: {e['parameter']} ×factor")
+    return figures.overlay_figure(entries, f"{name}: {e['parameter']} ×factor", base="×1")
 
 
 def _vehicles_phi10(results, manifest, spec):
@@ -49,7 +50,7 @@ def _vehicles_phi10(results, manifest, spec):
         empty.append(rd.load_lines(results, e["empty"]["id"])["phi10_deg"]
                      if e["empty"] else None)
     return figures.bars_figure(labels, rider, "φ10 (deg)", "Largest valid roll at R = 10 m",
-                               ref=empty, ref_label="empty (rider removed)")
+                               ref=empty, label="with rider", ref_label="empty (rider removed)")
 
 
 def _table(results, name):
@@ -82,13 +83,16 @@ def _posture_speed(results, manifest, spec):
 def _bank_sweep(results, manifest, spec):
     rows = sorted(_table(results, "camber"), key=lambda r: _num(r.get("bank_deg")) or 0.0)
     xs = [_num(r.get("bank_deg")) for r in rows]
-    series = {"φ10 (deg)": [_num(r.get("phi10_deg")) for r in rows]}
+    speeds = {}
     for key in (rows[0].keys() if rows else []):
-        if key.startswith("tau0_V_R") and "base" not in key:
-            radius = key[len("tau0_V_R"):-len("_kmh")]
-            series[f"τ0 speed at R = {radius} m (km/h)"] = [_num(r.get(key)) for r in rows]
-    return figures.sweep_figure(xs, series, "Road bank angle (deg, > 0 toward the centre)",
-                                "φ10 (deg) / speed (km/h)", "Road camber sweep")
+        for line, name in (("tau0", "τ0"), ("xi_inf", "ξ∞ = δ0")):
+            if key.startswith(f"{line}_V_R"):
+                radius = key[len(f"{line}_V_R"):-len("_kmh")]
+                speeds[f"{name} at R = {radius} m"] = [_num(r.get(key)) for r in rows]
+    return figures.sweep_figure(
+        xs, [("φ10 (deg)", {"φ10": [_num(r.get("phi10_deg")) for r in rows]}),
+             ("Speed of the line (km/h)", speeds)],
+        "Road bank angle (deg, > 0 toward the centre)", "Road camber sweep")
 
 
 def _torque_parts(results, manifest, spec):

@@ -131,6 +131,19 @@ def findings(d: dict) -> list[str]:
         out.append(f"{d['torque']['label']} at R = {hi['radius']} m and {hi['speed']} km/h: "
                    f"total steering torque {hi['total']} N m; its largest part is "
                    f"{hi['dominant']}.")
+    chars = {c["id"]: c for c in d["characteristics"]}
+    for o in d["validation"]["options"]:
+        regs = [r["name"].removeprefix("region ") for r in o["regions"] if r["kind"] == "region"]
+        tau0 = next((r for r in o["regions"] if r["name"] == "line τ0"), None)
+        base = chars.get(o["vehicle"])
+        base_regs = ([r["name"].removeprefix("region ") for r in base["regions"]
+                      if r["kind"] == "region"] if base else None)
+        text = (f"{o['first']}: φ10 {o['phi10']}° ({o['dphi10']}° from the default), regions "
+                f"{', '.join(regs)}")
+        text += f" (default: {', '.join(base_regs)})" if base_regs is not None else ""
+        text += (f"; τ0 line at {tau0['V']} km/h." if tau0 and tau0["n"] else
+                 "; no τ0 line.")
+        out.append(text)
     v = d["validation"]
     if v["rows"]:
         c = v["counts"]

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import base64
 import csv
+import fnmatch
 import math
 from pathlib import Path
 
@@ -30,7 +31,10 @@ def num(text) -> float | None:
 
 def f1(v, digits=1) -> str:
     v = num(v)
-    return "–" if v is None else f"{v:.{digits}f}"
+    if v is None:
+        return "–"
+    text = f"{v:.{digits}f}"
+    return text[1:] if text.startswith("-") and float(text) == 0 else text
 
 
 def rng(lo, hi, digits=0) -> str:
@@ -238,9 +242,8 @@ class Context:
         cases = self.notes.get("cases") or {}
         if case in cases:
             return str(cases[case])
-        for prefix, text in sorted((self.notes.get("prefixes") or {}).items(),
-                                   key=lambda kv: -len(kv[0])):
-            if case.startswith(prefix):
+        for pattern, text in (self.notes.get("patterns") or {}).items():
+            if fnmatch.fnmatchcase(case, pattern):
                 return str(text)
         return str(self.notes.get("default", "TODO: explain this disagreement."))
 
@@ -260,12 +263,21 @@ class Context:
             if v is None:
                 continue
             options.append(dict(self.effect(r, self.label(v)), key=f"option_{v['id']}",
-                                img=self.fig(f"studies/option_{v['id']}.png"),
+                                img=self.fig(f"studies/option_{v['id']}.png"), id=v["id"],
+                                vehicle=v["vehicle"],
+                                regions=self.regions(v["id"]),
                                 geometry=r.get("geometry"), equations=r.get("equations")))
+        groups: dict[str, list[dict]] = {}
+        for r in rows:
+            if r["flag"]:
+                groups.setdefault(r["note"], []).append(r)
+        explanations = [{"note": note, "todo": "TODO" in note, "rows": rs}
+                        for note, rs in groups.items()]
         limits = self.table("limits")
         counts = {s: sum(1 for r in rows if r["status"] == s)
                   for s in ("ok", "over", "agree", "disagree", "missing")}
         return {"rows": rows, "counts": counts, "n_flag": sum(r["flag"] for r in rows),
+                "explanations": explanations,
                 "options": options, "limits": limits,
                 "limit_cols": list(limits[0].keys()) if limits else []}
 
