@@ -16,7 +16,11 @@ rm -rf "$work/reports/report.html"
 find "$work" -name __pycache__ -prune -exec rm -rf {} +
 cd "$work"
 
-jobs_planned() { "$snakemake" --cores 2 -n 2>/dev/null | awk '$1 == "total" {print $2}'; }
+jobs_planned() {  # number of jobs a dry run plans (0 when nothing is to be done)
+    local out
+    out="$("$snakemake" --cores 2 -n 2>/dev/null || true)"
+    awk '$1 == "total" {print $2; exit}' <<< "$out"
+}
 
 run() {  # run <label>: time one `snakemake --cores 2`
     local planned start end ms

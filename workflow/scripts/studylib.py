@@ -324,9 +324,10 @@ EFFECT_RULE = (
     "Directions compare a variant's map with its base map over the states valid in both: "
     "torque 'up' when the mean signed change of the steering torque is > 0; ratio 'up' when "
     "the mean signed change of 1/xi is < 0 (1/xi stays finite where xi is infinite); a line "
-    "'up' when its speed at every radius in line_radii_m rises ('mixed' when they disagree, "
-    "'absent' when the line does not cross those radii in both maps); the lowest crossing "
-    "speed is used where a line crosses a radius more than once."
+    "'up' when its speed rises at every radius of line_radii_m that both lines cross, or, "
+    "where they cross neither, at every grid radius both cross (column *_radii_used_m); "
+    "'mixed' when those radii disagree, 'absent' when the lines share no radius; the lowest "
+    "crossing speed is used where a line crosses a radius more than once."
 )
 
 
@@ -357,10 +358,26 @@ def effect_columns(radii):
     for line in ("tau0", "xi_inf"):
         cols += [f"{line}_V_R{r:g}_kmh" for r in radii]
         cols += [f"{line}_base_V_R{r:g}_kmh" for r in radii]
-        cols.append(f"{line}_line")
+        cols += [f"{line}_radii_used_m", f"{line}_line"]
         if line == "tau0":
             cols += ["inv_ratio_mean_change", "ratio"]
     return cols
+
+
+def line_move(base_polys, var_polys, radii, grid_radii):
+    """Speeds at `radii` (variant, base), the radii the verdict used, and the verdict."""
+    vs = [speed_on_line(var_polys, r) for r in radii]
+    bs = [speed_on_line(base_polys, r) for r in radii]
+    used = [r for r, v, b in zip(radii, vs, bs, strict=True)
+            if math.isfinite(v) and math.isfinite(b)]
+    if not used:  # neither stated radius is crossed by both lines: every grid radius that is
+        used = [r for r in grid_radii if math.isfinite(speed_on_line(var_polys, r))
+                and math.isfinite(speed_on_line(base_polys, r))]
+    verdict = line_direction([speed_on_line(base_polys, r) for r in used],
+                             [speed_on_line(var_polys, r) for r in used])
+    text = " ".join(f"{r:g}" for r in used) if len(used) <= 4 else (
+        f"{used[0]:g}..{used[-1]:g} ({len(used)} radii)")
+    return vs, bs, text, verdict
 
 
 def effect_values(base_map: Map, base_lines, var_map: Map, var_lines, radii):
@@ -381,10 +398,11 @@ def effect_values(base_map: Map, base_lines, var_map: Map, var_lines, radii):
     phi_v = float("nan") if phi_v is None else float(phi_v)
     phi_b = float("nan") if phi_b is None else float(phi_b)
     out = [phi_v, phi_b, phi_v - phi_b, n, mean_tau, direction(mean_tau)]
+    grid_radii = [float(r) for r in base_map.radius]
     for line, key in (("tau0", "tau0"), ("xi_inf", "delta0")):
-        vs = [speed_on_line(var_lines["lines"][key], r) for r in radii]
-        bs = [speed_on_line(base_lines["lines"][key], r) for r in radii]
-        out += vs + bs + [line_direction(bs, vs)]
+        vs, bs, used, verdict = line_move(base_lines["lines"][key], var_lines["lines"][key],
+                                          radii, grid_radii)
+        out += vs + bs + [used, verdict]
         if line == "tau0":
             out += [mean_inv, direction(mean_inv, up_when_positive=False)]
     return out

@@ -44,7 +44,10 @@ for item in thesis["effects"]:
     row = find(item["table"], item["where"])
     for key, label in DIRECTIONS:
         ours = row[key] if row else ""
-        verdict = "" if not ours else ("agree" if ours == item[key] else "disagree")
+        if ours in ("up", "down", "unchanged"):
+            verdict = "agree" if ours == item[key] else "disagree"
+        else:  # absent / mixed / not computed: no direction to compare
+            verdict = f"n/a ({ours or 'not computed'})"
         rows.append([f"{item['source']} {item['name']}: {label}", item[key], ours,
                      "direction", verdict])
 
@@ -69,6 +72,7 @@ for item in thesis["regions"]:
 lib.write_csv(sm.output.table, ["case", "thesis", "ours", "unit", "difference"], rows, digits=6)
 lib.caption(sm.output.table, (
     "Published figures of LIN (2009) beside ours (SPEC section 4). difference = ours - thesis "
-    "for numbers; 'agree' / 'disagree' for effect directions (rule: see the effect tables); "
+    "for numbers; 'agree' / 'disagree' for effect directions (rule: see the effect tables), "
+    "'n/a' where our line is absent or moves both ways; "
     "blank = not computed (study disabled or line / region absent). Thesis speeds are km/h."))
 lib.note(sm, f"{len(rows)} rows")
