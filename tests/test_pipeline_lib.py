@@ -1,0 +1,78 @@
+"""Unit tests of workflow/scripts/studylib.py: lines, directions, formatting (no Snakemake)."""
+
+from __future__ import annotations
+
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "workflow/scripts"))
+import studylib as lib  # noqa: E402
+
+
+def synthetic_map():
+    """Speed from v^2 = g R tan(roll); steer changes sign along roll = 10 + R / 30."""
+    roll = np.arange(0.0, 30.5, 5.0)
+    radius = np.arange(10.0, 160.0, 20.0)
+    r2, R2 = np.meshgrid(roll, radius, indexing="ij")
+    speed = 3.6 * np.sqrt(9.81 * R2 * np.tan(np.radians(r2)))
+    steer = (10 + R2 / 30) - r2
+    cols = {
+        "roll_deg": r2.ravel(), "radius_m": R2.ravel(), "speed_kmh": speed.ravel(),
+        "steer_deg": steer.ravel(), "steering_torque": (r2 - 20).ravel(),
+        "steering_ratio": np.where(steer == 0, np.inf, 2.0 / np.where(steer == 0, 1, steer))
+        .ravel(),
+        "valid": (r2 <= 25).ravel(), "region": np.full(r2.size, "I", dtype=object),
+    }
+    return lib.Map(cols)
+
+
+def test_contours_follow_the_level_set():
+    m = synthetic_map()
+    lines = lib.characteristic_lines(m)
+    (delta0,) = lines["delta0"]
+    radius, speed, roll = delta0.T
+    assert np.allclose(roll, 10 + radius / 30, atol=1e-9)
+    assert np.all(np.diff(radius) > 0) or np.all(np.diff(radius) < 0)
+    expected = 3.6 * np.sqrt(9.81 * radius * np.tan(np.radians(roll)))
+    assert np.allclose(speed, expected, rtol=0.05)  # bilinear interpolation of the speed
+    (tau0,) = lines["tau0"]
+    assert np.allclose(tau0[:, 2], 20)
+
+
+def test_speed_on_line_and_directions():
+    poly = [[[10, 20], [50, 30], [150, 40]]]
+    assert lib.speed_on_line(poly, 50) == 30
+    assert lib.speed_on_line(poly, 100) == 35
+    assert math.isnan(lib.speed_on_line(poly, 200))
+    two = poly + [[[40, 10], [60, 12]]]
+    assert lib.speed_on_line(two, 50) == 11  # the lowest crossing
+    assert lib.line_direction([30, 40], [31, 41]) == "up"
+    assert lib.line_direction([30, 40], [29, 39]) == "down"
+    assert lib.line_direction([30, 40], [31, 39]) == "mixed"
+    assert lib.line_direction([30, float("nan")], [31, 41]) == "absent"
+    assert lib.direction(0.2) == "up" and lib.direction(-0.2, up_when_positive=False) == "up"
+
+
+def test_line_move_falls_back_to_shared_grid_radii():
+    base = [[[100, 50], [300, 60]]]
+    var = [[[120, 55], [300, 66]]]
+    vs, bs, used, verdict = lib.line_move(base, var, [50, 150], [50, 100, 150, 200, 300])
+    assert used == "150" and verdict == "up"
+    vs, bs, used, verdict = lib.line_move(base, var, [50], [50, 100, 150, 200, 300])
+    assert used == "150 200 300" and verdict == "up"
+
+
+def test_ratio_classes_from_inverse_ratio():
+    inv = lib.inverse_ratio(np.array([2.0, 0.5, -3.0, np.inf]))
+    assert np.allclose(inv, [0.5, 2.0, -1 / 3, 0.0])
+    assert lib.ratio_class(inv) == "> 1 / 0..1 / inf / < 0"
+
+
+def test_fixed_formatting():
+    assert lib.fmt(True) == "True" and lib.fmt(np.bool_(False)) == "False"
+    assert lib.fmt(0.1 + 0.2) == "0.3" and lib.fmt(-0.0) == "0"
+    assert lib.fmt(float("nan")) == "nan" and lib.fmt(np.int64(3)) == "3"
+    assert lib.fmt(1234567.891, 6) == "1.23457e+06"
