@@ -30,14 +30,10 @@ REPORT_CODE = FIGURE_CODE + [
     *sorted(str(p.relative_to(ROOT)) for p in (ROOT / "reports/templates").rglob("*.j2")),
     "reports/templates/style.css",
 ]
-
-
-def variant_figure_files(ids):
-    return [f"results/figures/{f}" for v in ids for f in _rp.variant_figures(v).values()]
-
-
-def study_figure_files():
-    return [f"results/figures/{f['file']}" for f in STUDY_FIGURES]
+VARIANT_FIGURE_FILES = [
+    f"results/figures/{f}" for v in FIGURE_VARIANTS for f in _rp.variant_figures(v).values()
+]
+STUDY_FIGURE_FILES = [f"results/figures/{f['file']}" for f in STUDY_FIGURES]
 
 
 rule plot_variant:
@@ -88,10 +84,10 @@ if STUDY_FIGURES:
                     category="Studies",
                     labels={"figure": Path(f).stem},
                 )
-                for f in study_figure_files()
+                for f in STUDY_FIGURE_FILES
             ],
         params:
-            outdir="results/figures/studies",
+            outdir=lambda w, output: os.path.dirname(output[0]),
             bank_deg=REPORT_BANK,
         conda:
             ENV
@@ -111,15 +107,14 @@ rule report:
         validation="results/tables/validation.csv",
         tables=list(STUDY_TABLES.values()),
         regions=variant_outputs(VARIANTS, ["regions"]),
-        figures=variant_figure_files(FIGURE_VARIANTS) + study_figure_files(),
-        config=[REPORT_CONFIG, *VEHICLE_FILES.values()],
+        figures=VARIANT_FIGURE_FILES + STUDY_FIGURE_FILES,
+        config=REPORT_CONFIG,
+        vehicles=list(VEHICLE_FILES.values()),
         code=REPORT_CODE,
     output:
         report("reports/report.html", caption="../../reports/captions/report.rst",
                category="Report"),
     params:
-        config_file=REPORT_CONFIG,
-        vehicles_dir=str(VEHICLES_DIR),
         command="snakemake --cores 2"
         + ("" if REPORT_CONFIG == "config/config.yaml" else f" --configfile {REPORT_CONFIG}"),
     conda:

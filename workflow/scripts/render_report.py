@@ -203,8 +203,8 @@ def main(argv=None) -> int:
 
 if "snakemake" in globals():
     sm = snakemake  # noqa: F821
-    html, stats = build(Path(sm.input.manifest).parent, Path(sm.params.config_file),
-                        Path(sm.params.vehicles_dir), sm.params.command)
+    html, stats = build(Path(sm.input.manifest).parent, Path(sm.input.config),
+                        Path(sm.input.vehicles[0]).parent, sm.params.command)
     write(html, Path(sm.output[0]))
     Path(sm.log[0]).parent.mkdir(parents=True, exist_ok=True)
     Path(sm.log[0]).write_text(f"{sm.output[0]}: {len(html.encode())} bytes, " +

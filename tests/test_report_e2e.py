@@ -1,0 +1,72 @@
+"""The report rules on a real (tiny) pipeline run: figures, reports/report.html, a vehicle
+added without any template change, `snakemake --report`, and a byte-identical rerun."""
+
+from __future__ import annotations
+
+import shutil
+
+import pytest
+from conftest import snakemake
+
+pytestmark = pytest.mark.slow
+REPORT = ["reports/report.html"]
+
+
+@pytest.fixture(scope="module")
+def reported(tiny_run, tmp_path_factory):
+    """A copy of the tiny pipeline run with its report rendered by the report rules."""
+    dst = tmp_path_factory.mktemp("tiny_report") / "run"
+    shutil.copytree(tiny_run, dst, symlinks=False)
+    proc = snakemake(dst, targets=REPORT)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    return dst
+
+
+def test_report_rule_renders_every_chapter(reported):
+    html = (reported / "reports/report.html").read_text(encoding="utf-8")
+    for head in ("Summary", "Model and assumptions", "Characteristics of", "Design parameters",
+                 "Vehicle comparison", "EV and hybrids", "Rider posture", "Road camber",
+                 "Where the torque comes from", "Validation", "Reproducibility"):
+        assert f"</span> {head}" in html, head
+    assert "--configfile config/test/tiny.yaml" in html  # the command that made it
+    assert str(reported) not in html
+    figs = sorted((reported / "results/figures").rglob("*.png"))
+    assert figs and html.count('src="data:image/png;base64,') >= len(figs)
+
+
+def test_rerun_from_clean_is_byte_identical(reported, tmp_path):
+    first = (reported / "reports/report.html").read_bytes()
+    figs = {p.relative_to(reported): p.read_bytes()
+            for p in (reported / "results/figures").rglob("*.png")}
+    again = tmp_path / "again"
+    shutil.copytree(reported, again, symlinks=False)
+    shutil.rmtree(again / "results/figures")
+    (again / "reports/report.html").unlink()
+    proc = snakemake(again, targets=REPORT)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert (again / "reports/report.html").read_bytes() == first
+    for rel, data in figs.items():
+        assert (again / rel).read_bytes() == data, rel
+
+
+def test_added_vehicle_appears_in_the_report(reported, tmp_path):
+    run = tmp_path / "run"
+    shutil.copytree(reported, run, symlinks=False)
+    src = (run / "config/test/vehicles/gtr.yaml").resolve()
+    text = src.read_text(encoding="utf-8")
+    new = run / "config/test/vehicles/gtr_copy.yaml"
+    new.unlink(missing_ok=True)
+    new.write_text(text.replace("name: Yamaha GTR FI 125", 'name: "<b>x</b> & \\"y\\""'),
+                   encoding="utf-8")
+    proc = snakemake(run, targets=REPORT)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    html = (run / "reports/report.html").read_text(encoding="utf-8")
+    assert 'id="sec-vehicle-gtr-copy"' in html
+    assert "&lt;b&gt;x&lt;/b&gt; &amp; &#34;y&#34;" in html and "<b>x</b>" not in html
+
+
+def test_snakemake_report_works(reported, tmp_path):
+    out = tmp_path / "snakemake-report.zip"
+    proc = snakemake(reported, "--report", str(out), targets=REPORT)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert out.stat().st_size > 0
