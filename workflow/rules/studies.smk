@@ -44,7 +44,7 @@ rule effect_table:
     output:
         table="results/tables/{study}.csv",
     params:
-        study=lambda w: STUDIES[w.study],
+        study=lookup(dpath="{study}", within=STUDIES),
         line_radii=config["line_radii_m"],
     wildcard_constraints:
         study="perturbation|powertrain|camber|options",
