@@ -10,6 +10,7 @@ import sys as _sys
 _SCRIPTS = str(ROOT / "workflow" / "scripts")
 if _SCRIPTS not in _sys.path:
     _sys.path.insert(0, _SCRIPTS)
+import report_config as _rc  # noqa: E402
 import report_plan as _rp  # noqa: E402
 
 REPORT_CONFIG = os.path.relpath(CONFIG_FILE) if os.path.isabs(CONFIG_FILE) else CONFIG_FILE
@@ -22,14 +23,8 @@ FIGURE_CODE = [
     "workflow/scripts/report_data.py",
     "workflow/scripts/report_plan.py",
 ]
-REPORT_CODE = FIGURE_CODE + [
-    "workflow/scripts/report_context.py",
-    "workflow/scripts/report_config.py",
-    "workflow/scripts/studylib.py",
-    "reports/validation_notes.yaml",
-    *sorted(str(p.relative_to(ROOT)) for p in (ROOT / "reports/templates").rglob("*.j2")),
-    "reports/templates/style.css",
-]
+# Everything the report's code digest covers is an input, so the digest is never stale.
+REPORT_CODE = sorted(str(p.relative_to(ROOT)) for p in _rc.code_files(ROOT))
 VARIANT_FIGURE_FILES = [
     f"results/figures/{f}" for v in FIGURE_VARIANTS for f in _rp.variant_figures(v).values()
 ]
@@ -74,6 +69,7 @@ if STUDY_FIGURES:
         input:
             manifest="results/manifest.json",
             tables=list(STUDY_TABLES.values()),
+            validation="results/tables/validation.csv",
             maps=variant_outputs(VARIANTS, ["map", "lines"]),
             code=FIGURE_CODE,
         output:

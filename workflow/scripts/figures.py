@@ -4,6 +4,7 @@ Okabe-Ito colours; invalid states are masked, never drawn as valid."""
 
 from __future__ import annotations
 
+import io
 import os
 from pathlib import Path
 
@@ -44,10 +45,23 @@ def tex_safe(text: str) -> str:
 
 
 def save(fig, path) -> None:
+    """Deterministic PNG: no metadata, quantised to a 256-colour palette without dithering
+    (the figures are flat colour fields and lines, so this is lossless to the eye and makes
+    the embedded report about three times smaller)."""
+    from PIL import Image
+
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, format="png", metadata={"Software": None})
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", metadata={"Software": None})
     plt.close(fig)
+    buf.seek(0)
+    with Image.open(buf) as im:
+        q = im.convert("RGB").quantize(colors=256, method=Image.Quantize.MEDIANCUT,
+                                       dither=Image.Dither.NONE)
+    tmp = path.with_name(path.name + ".tmp")
+    q.save(tmp, format="PNG", optimize=True)
+    tmp.replace(path)
 
 
 def _axes_rv(ax, title: str | None = None) -> None:

@@ -63,6 +63,10 @@ def _table(results, name):
         return list(csv.DictReader(fh))
 
 
+def norm(text) -> str:
+    return "".join(c for c in str(text).lower() if c.isalnum())
+
+
 def _num(text):
     try:
         return float(text)
@@ -76,8 +80,15 @@ def _posture_speed(results, manifest, spec):
     labels = [r.get("label") or r["variant"] for r in rows]
     vals = [_num(r.get("check_V_kmh")) if r.get("check_valid") == "True" else None
             for r in rows]
+    # The thesis's Fig 5-15 speeds, where validation.csv has one for the posture's key.
+    speed_cases = [(norm(c["case"]), _num(c["thesis"])) for c in _table(results, "validation")
+                   if c.get("unit") == "km/h" and c["case"].startswith("Grand King V at")]
+    thesis = [next((v for case, v in speed_cases if norm(r.get("key", "")) in case), None)
+              for r in rows]
     return figures.bars_figure(labels, vals, "Speed V (km/h)",
-                               f"Speed at R = {radius:g} m, φ = {roll:g}° by rider posture")
+                               f"Speed at R = {radius:g} m, φ = {roll:g}° by rider posture",
+                               ref=thesis if any(v is not None for v in thesis) else None,
+                               label="this model", ref_label="thesis (Fig 5-15)")
 
 
 def _bank_sweep(results, manifest, spec):

@@ -43,8 +43,20 @@ TYRE_ROWS = [("d1", "d_1", "–"), ("d2", "d_2", "–"), ("d4", "d_4", "–"), (
              ("M1", "M1 / N (twisting torque per unit load)", "m"),
              ("lambda_max", "λ_max (slip limit)", "rad"),
              ("f_w", "f_w (rolling resistance)", "–"), ("C_lambda_scale", "C_λ scale", "–")]
-PACKAGES = ["numpy", "scipy", "pandas", "matplotlib", "jinja2", "markupsafe", "pyyaml",
-            "jsonschema", "snakemake"]
+PACKAGES = ["numpy", "scipy", "pandas", "matplotlib", "contourpy", "pillow", "jinja2",
+            "markupsafe", "pyyaml", "jsonschema", "snakemake"]
+CODE = ["solver/**/*.py", "solver/**/*.yaml", "workflow/**/*.smk", "workflow/scripts/*.py",
+        "workflow/resources/*", "Snakefile", "matplotlibrc", "reports/templates/**/*",
+        "reports/validation_notes.yaml"]
+
+
+def code_files(root: Path) -> list[Path]:
+    """The code and data files that, besides the config, decide the report's content."""
+    out = set()
+    for pattern in CODE:
+        out.update(p for p in Path(root).glob(pattern)
+                   if p.is_file() and "__pycache__" not in p.parts)
+    return sorted(out)
 
 
 def fmt_num(v) -> str:

@@ -8,6 +8,7 @@ import base64
 import csv
 import fnmatch
 import math
+import re
 from pathlib import Path
 
 import report_config as rc
@@ -19,6 +20,14 @@ DIRECTION = {"up": "↑ up", "down": "↓ down", "unchanged": "= unchanged", "mi
              "absent": "– absent", "": "–"}
 LINE_LABEL = {"phi10": "line φ10", "delta0": "line δ0 = ξ∞", "tau0": "line τ0", "xi1": "line ξ1"}
 CHARACTERISTIC_VEHICLES = ("motorcycle1", "grand_king")
+EFFECT_CASE = re.compile(r"^(Table [0-9-]+) (.+): (torque|tau0 line|steering ratio|"
+                         r"xi-infinity line)$")
+EFFECT_KEY = {"torque": "torque", "tau0 line": "tau0", "steering ratio": "ratio",
+              "xi-infinity line": "delta0"}
+
+
+def norm(text) -> str:
+    return re.sub(r"[^a-z0-9]", "", str(text).lower())
 
 
 def num(text) -> float | None:
@@ -116,12 +125,41 @@ class Context:
                 "chart": self.fig(figs["chart"]), "maps": self.fig(figs["maps"]) if maps else None,
                 "regions": self.regions(v["id"]), "bank": rp.bank(v)}
 
+    def thesis_effects(self) -> list[tuple[str, str, dict]]:
+        """(normalised name, source table, {direction column: thesis word}) from the
+        validation rows, e.g. 'Table 4-7 p x1.2: torque' -> ('px12', 'Table 4-7', ...)."""
+        if not hasattr(self, "_thesis_effects"):
+            found: dict[tuple[str, str], dict] = {}
+            for r in self.table("validation"):
+                m = EFFECT_CASE.match(r["case"])
+                if m and r.get("unit") == "direction":
+                    found.setdefault((m[2], m[1]), {})[EFFECT_KEY[m[3]]] = r.get("thesis", "")
+            self._thesis_effects = [(norm(n), src, d) for (n, src), d in found.items()]
+        return self._thesis_effects
+
+    def thesis_for(self, row: dict) -> tuple[str, dict]:
+        """The thesis's arrows for one effect-table row (matched by name), or ('', {})."""
+        if row.get("parameter"):
+            keys = [norm(f"{row['parameter']} x{num(row.get('factor')):g}")]
+            exact = True
+        else:
+            keys, exact = [norm(row.get("key", ""))], False
+        for name, src, d in self.thesis_effects():
+            if any(k and (k == name or (not exact and k in name)) for k in keys):
+                return src, d
+        return "", {}
+
     def effect(self, row: dict, first: str) -> dict:
-        return {"first": first, "label": self.label(row.get("variant", "")),
-                "torque": DIRECTION.get(row.get("torque", ""), row.get("torque", "")),
-                "tau0": DIRECTION.get(row.get("tau0_line", ""), row.get("tau0_line", "")),
-                "ratio": DIRECTION.get(row.get("ratio", ""), row.get("ratio", "")),
-                "delta0": DIRECTION.get(row.get("xi_inf_line", ""), row.get("xi_inf_line", "")),
+        src, th = self.thesis_for(row)
+        cells = {}
+        for key, col in (("torque", "torque"), ("tau0", "tau0_line"), ("ratio", "ratio"),
+                         ("delta0", "xi_inf_line")):
+            ours = row.get(col, "")
+            cells[key] = {"ours": DIRECTION.get(ours, ours),
+                          "thesis": DIRECTION.get(th[key], th[key]) if th.get(key) else "",
+                          "agree": (th[key] == ours) if th.get(key) else None}
+        return {"first": first, "label": self.label(row.get("variant", "")), "source": src,
+                **cells,
                 "phi10": f1(row.get("phi10_deg")), "dphi10": f1(row.get("phi10_change_deg")),
                 "dtau": f1(row.get("torque_mean_change_Nm"), 2),
                 "phi10_value": num(row.get("phi10_deg")),
@@ -295,7 +333,9 @@ class Context:
 
     def appendix(self) -> dict:
         cfg = [self.config_file] + [p for _, p in self.vehicle_files()]
+        code = rc.code_files(self.root)
         return {"versions": rc.versions(), "digest": rc.digest(cfg, self.root),
+                "code_digest": rc.digest(code, self.root), "n_code": len(code),
                 "files": [rc.display_path(p, self.root) for p in cfg],
                 "command": self.command, "n_variants": len(self.manifest)}
 
