@@ -78,3 +78,12 @@ def test_a_grid_change_reruns_every_solve(tiny_copy):
     touch_later(path, path.read_text().replace('"10:150:20"', '"10:150:10"'))
     jobs = planned(tiny_copy)
     assert len(solves(jobs)) == len(list((tiny_copy / "results/maps").glob("*.csv")))
+
+
+def test_editing_table_code_reruns_tables_not_solves(tiny_copy):
+    path = tiny_copy / "workflow/scripts/studylib.py"
+    touch_later(path, path.read_text() + "\n")
+    jobs = planned(tiny_copy)
+    assert solves(jobs) == set()
+    assert {"comparison_table", "posture_table", "validation_table",
+            "effect_table:perturbation"} <= jobs

@@ -1,4 +1,4 @@
-"""Unit tests of workflow/scripts/studylib.py: lines, directions, formatting (no Snakemake)."""
+"""Unit tests of workflow/scripts/{maplib,studylib}.py: lines, directions, formatting."""
 
 from __future__ import annotations
 
@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "workflow/scripts"))
+import maplib  # noqa: E402
 import studylib as lib  # noqa: E402
 
 
@@ -26,12 +27,12 @@ def synthetic_map():
         .ravel(),
         "valid": (r2 <= 25).ravel(), "region": np.full(r2.size, "I", dtype=object),
     }
-    return lib.Map(cols)
+    return maplib.Map(cols)
 
 
 def test_contours_follow_the_level_set():
     m = synthetic_map()
-    lines = lib.characteristic_lines(m)
+    lines = maplib.characteristic_lines(m)
     (delta0,) = lines["delta0"]
     radius, speed, roll = delta0.T
     assert np.allclose(roll, 10 + radius / 30, atol=1e-9)
@@ -44,11 +45,11 @@ def test_contours_follow_the_level_set():
 
 def test_speed_on_line_and_directions():
     poly = [[[10, 20], [50, 30], [150, 40]]]
-    assert lib.speed_on_line(poly, 50) == 30
-    assert lib.speed_on_line(poly, 100) == 35
-    assert math.isnan(lib.speed_on_line(poly, 200))
+    assert maplib.speed_on_line(poly, 50) == 30
+    assert maplib.speed_on_line(poly, 100) == 35
+    assert math.isnan(maplib.speed_on_line(poly, 200))
     two = poly + [[[40, 10], [60, 12]]]
-    assert lib.speed_on_line(two, 50) == 11  # the lowest crossing
+    assert maplib.speed_on_line(two, 50) == 11  # the lowest crossing
     assert lib.line_direction([30, 40], [31, 41]) == "up"
     assert lib.line_direction([30, 40], [29, 39]) == "down"
     assert lib.line_direction([30, 40], [31, 39]) == "mixed"
@@ -66,13 +67,13 @@ def test_line_move_falls_back_to_shared_grid_radii():
 
 
 def test_ratio_classes_from_inverse_ratio():
-    inv = lib.inverse_ratio(np.array([2.0, 0.5, -3.0, np.inf]))
+    inv = maplib.inverse_ratio(np.array([2.0, 0.5, -3.0, np.inf]))
     assert np.allclose(inv, [0.5, 2.0, -1 / 3, 0.0])
-    assert lib.ratio_class(inv) == "> 1 / 0..1 / inf / < 0"
+    assert maplib.ratio_class(inv) == "> 1 / 0..1 / inf / < 0"
 
 
 def test_fixed_formatting():
-    assert lib.fmt(True) == "True" and lib.fmt(np.bool_(False)) == "False"
-    assert lib.fmt(0.1 + 0.2) == "0.3" and lib.fmt(-0.0) == "0"
-    assert lib.fmt(float("nan")) == "nan" and lib.fmt(np.int64(3)) == "3"
-    assert lib.fmt(1234567.891, 6) == "1.23457e+06"
+    assert maplib.fmt(True) == "True" and maplib.fmt(np.bool_(False)) == "False"
+    assert maplib.fmt(0.1 + 0.2) == "0.3" and maplib.fmt(-0.0) == "0"
+    assert maplib.fmt(float("nan")) == "nan" and maplib.fmt(np.int64(3)) == "3"
+    assert maplib.fmt(1234567.891, 6) == "1.23457e+06"

@@ -407,7 +407,8 @@ SOLVER_SOURCES = sorted(
     for p in ROOT.glob(pattern)
     if "__pycache__" not in p.parts
 )
-LIB = "workflow/scripts/studylib.py"
+MAPLIB = "workflow/scripts/maplib.py"  # used by the solve job
+LIB = [MAPLIB, "workflow/scripts/studylib.py"]  # used by the table jobs
 ENV = "../envs/cornering.yaml"  # relative to workflow/rules/
 
 

@@ -9,7 +9,7 @@ rule solve_variant:
     input:
         vehicle=lookup(dpath="{variant}/vehicle_file", within=SOLVE),
         solver=SOLVER_SOURCES,
-        lib=LIB,
+        lib=MAPLIB,
     output:
         map="results/maps/{variant}.csv",
         lines="results/lines/{variant}.json",

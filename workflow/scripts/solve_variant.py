@@ -1,6 +1,6 @@
 """Solve one variant's map; write its map CSV, characteristic lines and region table."""
 
-import studylib as lib
+import maplib as lib
 
 lib.use_workdir_solver()
 

@@ -1,322 +1,29 @@
-"""Helpers shared by the workflow scripts: map I/O, characteristic lines, regions, effects.
+"""Study tables: effects of a variant against its base, captions, loading results.
 
-Kept free of Snakemake so it can be imported and tested on its own.
+The direction rule (EFFECT_RULE) is stated once here and shown in every effect table's caption.
+A change here reruns the tables, not the solves (the solve job uses maplib only).
 """
 
 from __future__ import annotations
 
-import csv
-import json
 import math
-import os
-import sys
 from pathlib import Path
 
 import numpy as np
+from maplib import (
+    Map,
+    inverse_ratio,
+    note,
+    read_lines,
+    speed_on_line,
+    use_workdir_solver,
+    write_csv,
+    write_json,
+)
 
-REGIONS = ("I", "II", "III", "IV", "I'", "I''")
-LINES = ("phi10", "delta0", "tau0", "xi1")
-# The line of zero steer is also the line of infinite steering ratio (SPEC 3).
-LINE_ALIASES = {"xi_inf": "delta0"}
-
-
-def use_workdir_solver():
-    """Import the solver/ of the working directory: it is the copy the rules track as input."""
-    cwd = os.getcwd()
-    if cwd not in sys.path:
-        sys.path.insert(0, cwd)
-
-
-# --------------------------------------------------------------------------- formatting / IO
-def fmt(value, digits=10):
-    """Fixed, platform-independent text for one CSV cell."""
-    if isinstance(value, (bool, np.bool_)):
-        return "True" if value else "False"
-    if isinstance(value, (int, np.integer)):
-        return str(int(value))
-    if isinstance(value, (float, np.floating)):
-        v = float(value)
-        if math.isnan(v):
-            return "nan"
-        if math.isinf(v):
-            return "inf" if v > 0 else "-inf"
-        text = f"{v:.{digits}g}"
-        return "0" if text in ("-0", "0") else text
-    if value is None:
-        return ""
-    return str(value)
-
-
-def write_csv(path, columns, rows, digits=10):
-    """Write rows (sequences in `columns` order) with fixed formatting and '\n' line ends."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp")
-    with open(tmp, "w", newline="", encoding="utf-8") as fh:
-        writer = csv.writer(fh, lineterminator="\n")
-        writer.writerow(columns)
-        for row in rows:
-            writer.writerow([fmt(v, digits) for v in row])
-    tmp.replace(path)
-
-
-def write_json(path, data, indent=None):
-    """Stable JSON (rounded floats, no NaN); compact unless `indent` is given."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp")
-    separators = (",", ": ") if indent is not None else (",", ":")
-    text = json.dumps(clean_json(data), indent=indent, separators=separators, allow_nan=False)
-    tmp.write_text(text + "\n", encoding="utf-8")
-    tmp.replace(path)
-
-
-def clean_json(obj):
-    """Round floats for stable JSON; NaN / inf become null."""
-    if isinstance(obj, dict):
-        return {k: clean_json(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [clean_json(v) for v in obj]
-    if isinstance(obj, (np.bool_, bool)):
-        return bool(obj)
-    if isinstance(obj, (np.integer,)):
-        return int(obj)
-    if isinstance(obj, (float, np.floating)):
-        v = float(obj)
-        if not math.isfinite(v):
-            return None
-        return float(f"{v:.8g}")
-    return obj
-
-
-class Map:
-    """One variant's map as 2-D arrays over (roll, radius)."""
-
-    def __init__(self, columns: dict):
-        self.roll = np.unique(np.asarray(columns["roll_deg"], float))
-        self.radius = np.unique(np.asarray(columns["radius_m"], float))
-        shape = (self.roll.size, self.radius.size)
-        n = shape[0] * shape[1]
-        if len(columns["roll_deg"]) != n:
-            raise ValueError("map is not a full (roll x radius) grid")
-        order = np.lexsort((np.asarray(columns["radius_m"], float),
-                            np.asarray(columns["roll_deg"], float)))
-        self.f = {}
-        for key, values in columns.items():
-            arr = np.asarray(values)[order]
-            if arr.dtype.kind in "fiub":
-                arr = arr.astype(float) if key not in ("valid", "converged") else arr.astype(bool)
-            self.f[key] = arr.reshape(shape)
-        self.valid = self.f["valid"].astype(bool)
-
-    def __getitem__(self, key):
-        return self.f[key]
-
-    @classmethod
-    def read(cls, path):
-        with open(path, newline="", encoding="utf-8") as fh:
-            reader = csv.reader(fh)
-            header = next(reader)
-            rows = list(reader)
-        cols = {}
-        for i, key in enumerate(header):
-            raw = [r[i] for r in rows]
-            if key in ("valid", "converged"):
-                cols[key] = np.array([v == "True" for v in raw])
-            elif key in ("invalid_reason", "region"):
-                cols[key] = np.array(raw, dtype=object)
-            else:
-                cols[key] = np.array([float(v) if v != "" else np.nan for v in raw])
-        return cls(cols)
-
-
-# --------------------------------------------------------------------------- lines
-def inverse_ratio(ratio):
-    """1/xi: finite and smooth through the xi = infinity line (delta = 0)."""
-    ratio = np.asarray(ratio, float)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        inv = np.where(np.isinf(ratio), 0.0, 1.0 / ratio)
-    return inv
-
-
-def _interp(m: Map, values2d, roll, radius):
-    """Bilinear interpolation of a (roll, radius) field at points."""
-    from scipy.interpolate import RegularGridInterpolator
-
-    if m.roll.size < 2 or m.radius.size < 2:
-        return np.full(np.shape(roll), np.nan)
-    fn = RegularGridInterpolator((m.roll, m.radius), values2d, bounds_error=False,
-                                 fill_value=np.nan)
-    return fn(np.column_stack([roll, radius]))
-
-
-def contour(m: Map, values2d, level):
-    """Polylines [(radius, roll) arrays] of values2d == level over the valid states."""
-    import contourpy
-
-    if m.roll.size < 2 or m.radius.size < 2:
-        return []
-    z = np.ma.masked_array(values2d, mask=~m.valid | ~np.isfinite(values2d))
-    if z.mask.all():
-        return []
-    gen = contourpy.contour_generator(x=m.radius, y=m.roll, z=z, line_type="Separate")
-    out = []
-    for seg in gen.lines(level):
-        seg = np.asarray(seg, float)
-        if len(seg) >= 2:
-            out.append(seg)
-    # Stable order: by starting radius, then roll.
-    out.sort(key=lambda s: (float(s[0, 0]), float(s[0, 1]), len(s)))
-    return out
-
-
-def line_fields():
-    return {"delta0": ("steer_deg", 0.0), "tau0": ("steering_torque", 0.0), "xi1": (None, 1.0)}
-
-
-def characteristic_lines(m: Map, phi10_states=None):
-    """The lines of SPEC 3 as polylines of points (R, V km/h, roll deg).
-
-    delta0, tau0, xi1 are contours over the grid of valid states (xi1 is drawn as 1/xi = 1,
-    which stays finite across delta = 0); phi10 comes from states solved at roll = phi10.
-    """
-    lines = {}
-    for name, (field, level) in line_fields().items():
-        values = inverse_ratio(m["steering_ratio"]) if field is None else m[field]
-        polys = []
-        for seg in contour(m, values, level):
-            radius, roll = seg[:, 0], seg[:, 1]
-            speed = _interp(m, m["speed_kmh"], roll, radius)
-            keep = np.isfinite(speed)
-            if keep.sum() >= 2:
-                polys.append(np.column_stack([radius[keep], speed[keep], roll[keep]]))
-        lines[name] = polys
-    polys = []
-    if phi10_states is not None:
-        radius, speed, roll, ok = phi10_states
-        cur = []
-        for r, v, ph, good in zip(radius, speed, roll, ok, strict=True):
-            if good and math.isfinite(v):
-                cur.append((r, v, ph))
-            elif cur:
-                polys.append(np.array(cur))
-                cur = []
-        if cur:
-            polys.append(np.array(cur))
-    lines["phi10"] = [p for p in polys if len(p) >= 1]
-    return {name: lines[name] for name in LINES}
-
-
-def lines_json(variant, phi10_deg, lines):
-    return {
-        "variant": variant,
-        "phi10_deg": phi10_deg,
-        "lines": {name: [[[float(p[0]), float(p[1])] for p in poly] for poly in lines[name]]
-                  for name in LINES},
-    }
-
-
-def read_lines(path):
-    data = json.loads(Path(path).read_text(encoding="utf-8"))
-    return data
-
-
-def speed_on_line(polylines, radius):
-    """Lowest speed (km/h) at which a line crosses `radius`, or nan if it does not."""
-    found = []
-    for poly in polylines:
-        pts = np.asarray(poly, float)
-        if len(pts) == 1:
-            if abs(pts[0, 0] - radius) < 1e-9:
-                found.append(pts[0, 1])
-            continue
-        r, v = pts[:, 0], pts[:, 1]
-        for i in range(len(pts) - 1):
-            r0, r1 = r[i], r[i + 1]
-            if (r0 - radius) * (r1 - radius) <= 0 and r0 != r1:
-                t = (radius - r0) / (r1 - r0)
-                found.append(v[i] + t * (v[i + 1] - v[i]))
-            elif r0 == r1 == radius:
-                found.extend([v[i], v[i + 1]])
-    return float(min(found)) if found else float("nan")
-
-
-# --------------------------------------------------------------------------- regions
-def sign_text(values, exact=None):
-    values = np.asarray(values, float)
-    values = values[np.isfinite(values)]
-    if exact is not None:
-        return exact
-    if values.size == 0:
-        return ""
-    if np.all(values > 0):
-        return "> 0"
-    if np.all(values < 0):
-        return "< 0"
-    if np.all(values == 0):
-        return "= 0"
-    return "mixed"
-
-
-def ratio_class(inv):
-    """Classes of xi met, from 1/xi: '> 1', '0..1' (under-steer), '< 0', 'inf'."""
-    inv = np.asarray(inv, float)
-    inv = inv[np.isfinite(inv)]
-    if inv.size == 0:
-        return ""
-    classes = []
-    if np.any((inv > 0) & (inv < 1)):
-        classes.append("> 1")
-    if np.any(inv == 1):
-        classes.append("= 1")
-    if np.any(inv > 1):
-        classes.append("0..1")
-    if np.any(inv == 0):
-        classes.append("inf")
-    if np.any(inv < 0):
-        classes.append("< 0")
-    return " / ".join(classes)
-
-
-REGION_COLUMNS = [
-    "kind", "name", "count", "R_min_m", "R_max_m", "V_min_kmh", "V_max_kmh", "roll_min_deg",
-    "roll_max_deg", "steer", "torque", "ratio",
-]
-
-
-def _rng(values):
-    values = np.asarray(values, float)
-    values = values[np.isfinite(values)]
-    if values.size == 0:
-        return [float("nan"), float("nan")]
-    return [float(values.min()), float(values.max())]
-
-
-def region_rows(m: Map, lines):
-    """Rows of a thesis-style region table (Tables 4-4, 4-6, 5-9)."""
-    rows = []
-    region = m["region"]
-    for name in REGIONS:
-        sel = region == name
-        rows.append(["region", name, int(sel.sum()), *_rng(m["radius_m"][sel]),
-                     *_rng(m["speed_kmh"][sel]), *_rng(m["roll_deg"][sel]),
-                     sign_text(m["steer_deg"][sel]), sign_text(m["steering_torque"][sel]),
-                     ratio_class(inverse_ratio(m["steering_ratio"][sel]))])
-    inv = inverse_ratio(m["steering_ratio"])
-    for name in LINES:
-        polys = lines[name]
-        pts = np.vstack(polys) if polys else np.zeros((0, 3))
-        radius, speed, roll = pts[:, 0], pts[:, 1], pts[:, 2]
-        steer = _interp(m, m["steer_deg"], roll, radius) if len(pts) else []
-        torque = _interp(m, m["steering_torque"], roll, radius) if len(pts) else []
-        ratio = _interp(m, inv, roll, radius) if len(pts) else []
-        rows.append([
-            "line", name, int(len(pts)), *_rng(radius), *_rng(speed), *_rng(roll),
-            "= 0" if name == "delta0" else sign_text(steer),
-            "= 0" if name == "tau0" else sign_text(torque),
-            "inf" if name == "delta0" else ("= 1" if name == "xi1" else ratio_class(ratio)),
-        ])
-    return rows
+__all__ = ["EFFECT_RULE", "Map", "caption", "direction", "effect_columns", "effect_values",
+           "line_direction", "line_move", "load", "note", "speed_on_line", "use_workdir_solver",
+           "write_csv", "write_json"]
 
 
 # --------------------------------------------------------------------------- effects
@@ -413,16 +120,6 @@ def caption(path, text, columns=None):
     path = Path(path)
     write_json(path.with_suffix(".meta.json"), {"caption": text, "columns": columns or {}},
                indent=1)
-
-
-def note(sm, text):
-    """One line in the job's log file."""
-    if sm.log:
-        Path(sm.log[0]).parent.mkdir(parents=True, exist_ok=True)
-        with open(sm.log[0], "a", encoding="utf-8") as fh:
-            fh.write(text.rstrip() + "\n")
-
-
 def load(ids):
     """Maps and lines of the given variant ids from results/."""
     out = {}

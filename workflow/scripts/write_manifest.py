@@ -1,6 +1,6 @@
 """results/manifest.json: every variant (CONTRACT.md), in config order."""
 
-import studylib as lib
+import maplib as lib
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 lib.write_json(sm.output[0], sm.params.manifest, indent=1)
