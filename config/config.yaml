@@ -109,6 +109,9 @@ camber:
   base: grand_king
   bank_deg: 10
   sweep_deg: "-10:15:5"
+  # Roll grid of the banked runs: roll is measured from the road normal, so slow turns on a
+  # road banked toward the centre need roll < 0 (thesis Table 5-9: region I' from -10 deg).
+  roll_deg: "-15:30:0.5"
 
 # SPEC section 5: the other model options, shown on these vehicles.
 options:

@@ -92,3 +92,12 @@ def test_nothing_to_do_after_a_complete_run(tiny_copy):
     proc = snakemake(tiny_copy, "-n")
     assert proc.returncode == 0, proc.stderr
     assert "Nothing to be done" in proc.stdout + proc.stderr
+
+
+def test_banked_runs_cover_negative_roll_and_compare_with_the_flat_road(tiny_run):
+    rows = read_csv(tiny_run / "results/maps/grand_king-bank10.csv")
+    assert min(float(r["roll_deg"]) for r in rows) == -10  # camber.roll_deg of the tiny config
+    camber = {r["variant"]: r for r in read_csv(tiny_run / "results/tables/camber.csv")}
+    bank = camber["grand_king-bank10"]
+    assert bank["base"] == "grand_king" and int(bank["shared_valid_states"]) > 0
+    assert bank["torque"] in ("up", "down")

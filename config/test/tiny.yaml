@@ -53,6 +53,7 @@ camber:
   enabled: true
   base: grand_king
   bank_deg: 10
+  roll_deg: "-10:25:5"
 
 options:
   enabled: true

@@ -199,11 +199,12 @@ _by_key = {}
 
 
 def add_variant(vid, study_name, vehicle, label, spec, key, bank=0.0, geometry=None,
-                equations=None):
-    """Register a variant; an identical (vehicle, spec, bank, options) reuses the first id."""
+                equations=None, grid=None):
+    """Register a variant; an identical (vehicle, spec, bank, options, grid) reuses the id."""
     geometry = geometry or GEOMETRY
     equations = equations or EQUATIONS
-    ident = json.dumps([vehicle, spec, float(bank), geometry, equations], sort_keys=True)
+    grid = grid or GRID
+    ident = json.dumps([vehicle, spec, float(bank), geometry, equations, grid], sort_keys=True)
     if ident in _by_key:
         first = VARIANTS[_by_key[ident]]
         if study_name not in first["studies"]:
@@ -222,6 +223,7 @@ def add_variant(vid, study_name, vehicle, label, spec, key, bank=0.0, geometry=N
         "geometry": geometry,
         "equations": equations,
         "vehicle_file": VEHICLE_FILES[vehicle],
+        "grid": grid,
         "config_key": key,
     }
     _by_key[ident] = vid
@@ -333,12 +335,18 @@ if (_c := study("camber")) is not None:
     if "sweep_deg" in _c:
         _banks += parse_grid(_c["sweep_deg"], "camber.sweep_deg", low=-45, low_open=True,
                              high=45, high_open=True, what="every bank angle (deg)")
+    # On a banked road roll is measured from the road normal, so slow turns need roll < 0.
+    _grid = GRID
+    if "roll_deg" in _c:
+        _grid = {**GRID, "roll_deg": parse_grid(
+            _c["roll_deg"], "camber.roll_deg", low=-90, low_open=True, high=90, high_open=True,
+            what="every roll angle (deg)")}
     _rows = []
     for _b in sorted(set(_banks) | {0.0}):
         _rows.append({
             "id": add_variant(f"{_base}-bank{num(_b)}", "camber", _base,
                               f"{vname(_base)}, road bank {num(_b)} deg", {"kind": "base"},
-                              "camber", bank=_b),
+                              "camber", bank=_b, grid=_grid if _b != 0.0 else None),
             "bank_deg": _b,
         })
     STUDIES["camber"] = {
@@ -393,7 +401,8 @@ _check_with_solver()
 
 # What one solve job needs: nothing else, so a label change reruns no solve.
 SOLVE = {
-    vid: {k: rec[k] for k in ("vehicle_file", "spec", "bank_deg", "geometry", "equations")}
+    vid: {k: rec[k]
+          for k in ("vehicle_file", "spec", "bank_deg", "geometry", "equations", "grid")}
     for vid, rec in VARIANTS.items()
 }
 MANIFEST = [

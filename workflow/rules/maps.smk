@@ -16,7 +16,6 @@ rule solve_variant:
         regions="results/tables/regions_{variant}.csv",
     params:
         variant=lookup(dpath="{variant}", within=SOLVE),
-        grid=GRID,
     conda:
         ENV
     log:

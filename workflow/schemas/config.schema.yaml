@@ -190,6 +190,7 @@ properties:
       enabled: {type: boolean, default: true}
       base: {$ref: "#/definitions/vehicle_id"}
       bank_deg: {type: number, exclusiveMinimum: -45, exclusiveMaximum: 45, description: "a bank angle in (-45, 45) deg"}
+      roll_deg: {$ref: "#/definitions/grid"}
       sweep_deg: {$ref: "#/definitions/grid"}
   options:
     type: object

@@ -11,7 +11,7 @@ from solver.variants import build_variant  # noqa: E402
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 job = sm.params.variant
-grid = sm.params.grid
+grid = job["grid"]
 options = {"bank_deg": job["bank_deg"], "geometry": job["geometry"],
            "equations": job["equations"]}
 

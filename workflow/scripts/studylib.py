@@ -87,16 +87,28 @@ def line_move(base_polys, var_polys, radii, grid_radii):
     return vs, bs, text, verdict
 
 
+def shared_grid(a: Map, b: Map):
+    """Index grids selecting the (roll, radius) states two maps have in common."""
+    ra, rb = np.round(a.roll, 9), np.round(b.roll, 9)
+    qa, qb = np.round(a.radius, 9), np.round(b.radius, 9)
+    roll, radius = np.intersect1d(ra, rb), np.intersect1d(qa, qb)
+    ia = np.ix_(np.searchsorted(ra, roll), np.searchsorted(qa, radius))
+    ib = np.ix_(np.searchsorted(rb, roll), np.searchsorted(qb, radius))
+    return ia, ib, radius
+
+
 def effect_values(base_map: Map, base_lines, var_map: Map, var_lines, radii):
-    """The effect-table cells (same order as effect_columns) of one variant vs its base."""
-    if base_map["roll_deg"].shape != var_map["roll_deg"].shape:
-        raise ValueError("maps on different grids cannot be compared")
-    shared = base_map.valid & var_map.valid
+    """The effect-table cells (same order as effect_columns) of one variant vs its base.
+
+    The maps are compared over the (roll, radius) states both grids contain.
+    """
+    ib, iv, common_radii = shared_grid(base_map, var_map)
+    shared = base_map.valid[ib] & var_map.valid[iv]
     n = int(shared.sum())
     with np.errstate(invalid="ignore"):
-        dtau = (var_map["steering_torque"] - base_map["steering_torque"])[shared]
-        dinv = (inverse_ratio(var_map["steering_ratio"])
-                - inverse_ratio(base_map["steering_ratio"]))[shared]
+        dtau = (var_map["steering_torque"][iv] - base_map["steering_torque"][ib])[shared]
+        dinv = (inverse_ratio(var_map["steering_ratio"][iv])
+                - inverse_ratio(base_map["steering_ratio"][ib]))[shared]
     dtau = dtau[np.isfinite(dtau)]
     dinv = dinv[np.isfinite(dinv)]
     mean_tau = float(dtau.mean()) if dtau.size else float("nan")
@@ -105,7 +117,7 @@ def effect_values(base_map: Map, base_lines, var_map: Map, var_lines, radii):
     phi_v = float("nan") if phi_v is None else float(phi_v)
     phi_b = float("nan") if phi_b is None else float(phi_b)
     out = [phi_v, phi_b, phi_v - phi_b, n, mean_tau, direction(mean_tau)]
-    grid_radii = [float(r) for r in base_map.radius]
+    grid_radii = [float(r) for r in common_radii]
     for line, key in (("tau0", "tau0"), ("xi_inf", "delta0")):
         vs, bs, used, verdict = line_move(base_lines["lines"][key], var_lines["lines"][key],
                                           radii, grid_radii)
