@@ -1,7 +1,8 @@
 # Explanations of the validation rows (results/tables/validation.csv) that the report flags: a
 # number more than 5 % from the thesis, an effect direction that disagrees, or a value we could
-# not compute. Looked up in this order: `cases` (exact case text), then `patterns` (shell-style
-# globs, first match wins, in file order), then `default`. Rows sharing a text are listed
+# not compute. Looked up in this order: `cases` (exact case text); for a value we could not
+# compute, `missing_patterns`; then `patterns` (shell-style globs, first match wins, in file
+# order); then `default`. Rows sharing a text are listed
 # together under it. The report prints the text as it is (escaped). Text containing "TODO" is
 # shown highlighted: it is a hypothesis, not yet checked.
 default: >-
@@ -10,13 +11,20 @@ default: >-
   three fixed passes against our converged solution; the appendix program's departures from the
   printed equations (tyre-moment sign, front camber, rear D0 typo); our reading of the tables.
 cases: {}
+missing_patterns:
+  "*: tau0 line": >-
+    'n/a (absent)' is a property of where the τ0 line lies, not a measured disagreement: the
+    direction rule compares the two lines' speeds at the radii both cross (line_radii_m, else
+    every grid radius both cross), and here one of the two τ0 lines is missing or they share no
+    radius. With the default options the base's τ0 line exists only at large radius and high
+    speed (see the τ0 row of its region table), and a small change of a parameter can move it
+    out of the envelope. The thesis's τ0 line lies at low speed; see the region-table items
+    below for why ours does not.
 patterns:
   "*: tau0 line": >-
-    'absent' is a property of where the τ0 line lies, not a measured disagreement: the direction
-    rule reads a line's speed at every radius of line_radii_m in both maps, and with the default
-    options the base's τ0 line (when it exists at all) lies only at large radius and high speed —
-    see the τ0 row of the base's region table — so it does not cross the smaller radius. The
-    thesis's τ0 line lies at low speed; see the next item for why ours does not.
+    TODO (lead): with the default options our τ0 line lies at large radius and high speed,
+    where the thesis's lies at low speed (see the region-table items); the two are not the same
+    line, so the direction it moves cannot be compared like for like.
   "Table 4-[46] *, tau0: *": >-
     With the default options (thesis geometry, printed equations) the steering torque stays
     negative below the δ0 line, so the thesis's low-speed τ0 line and region II are missing and

@@ -158,12 +158,16 @@ def _write_csv(path: Path, columns, rows) -> None:
 def _lib():
     import sys
 
+    import types
+
     scripts = str(REPO / "workflow" / "scripts")
     if scripts not in sys.path:
         sys.path.insert(0, scripts)
+    import maplib
     import studylib
 
-    return studylib
+    # the pipeline's own map/line/region helpers (maplib) and effect helpers (studylib)
+    return types.SimpleNamespace(**{**vars(maplib), **vars(studylib)})
 
 
 REPO = Path(__file__).resolve().parents[1]

@@ -106,13 +106,35 @@ _KEY = re.compile(r"^(?P<indent>\s*)(?:- )?(?P<key>[A-Za-z0-9_]+):\s*(?P<value>[
                   r"(?:#\s*(?P<comment>.*))?$")
 
 
+def _subtree(data, dotted: str):
+    for part in dotted.split("."):
+        if not isinstance(data, dict) or part not in data:
+            return None
+        data = data[part]
+    return data
+
+
+def _flow(value) -> str:
+    """Compact one-line YAML of a block value (a list of positions, a mapping)."""
+    return yaml.safe_dump(value, default_flow_style=True, sort_keys=False, width=10**6,
+                          allow_unicode=True).strip()
+
+
 def config_assumptions(text: str) -> list[dict]:
     """Every `key: value  # comment` of config.yaml with its dotted key path: the stated
-    assumptions and rationales of the studies (comment-only lines are section notes)."""
+    assumptions and rationales of the studies (comment-only lines are section notes). A key
+    whose value is a block (e.g. a list of battery positions) shows the block in one line; a
+    comment block right above a key counts as its rationale when it says 'assumption'."""
+    data = yaml.safe_load(text) or {}
     stack: list[tuple[int, str]] = []
     out = []
+    above: list[str] = []
     for line in text.splitlines():
-        if not line.strip() or line.lstrip().startswith("#"):
+        if line.lstrip().startswith("#"):
+            above.append(line.strip().lstrip("#").strip())
+            continue
+        pending, above = " ".join(above), []
+        if not line.strip():
             continue
         m = _KEY.match(line)
         if not m:
@@ -121,9 +143,16 @@ def config_assumptions(text: str) -> list[dict]:
         while stack and stack[-1][0] >= indent:
             stack.pop()
         stack.append((indent, m["key"]))
-        if m["comment"]:
-            out.append({"key": ".".join(k for _, k in stack), "value": m["value"].strip(),
-                        "comment": m["comment"].strip()})
+        key = ".".join(k for _, k in stack)
+        comment = m["comment"] or ""
+        if not comment and "assumption" in pending.lower() and \
+                not isinstance(_subtree(data, key), dict):  # not a section's header comment
+            comment = pending
+        if comment:
+            value = m["value"].strip()
+            if not value and _subtree(data, key) is not None:
+                value = _flow(_subtree(data, key))
+            out.append({"key": key, "value": value, "comment": comment.strip()})
     return out
 
 

@@ -276,20 +276,23 @@ class Context:
                 "rows": rows, "names": [n for _, n in rd.TORQUE_PARTS],
                 "radii": [f"{r:g}" for r in rp.TORQUE_RADII]}
 
-    def note_for(self, case: str) -> str:
+    def note_for(self, case: str, status: str = "") -> str:
         cases = self.notes.get("cases") or {}
         if case in cases:
             return str(cases[case])
-        for pattern, text in (self.notes.get("patterns") or {}).items():
-            if fnmatch.fnmatchcase(case, pattern):
-                return str(text)
+        groups = (["missing_patterns"] if status == "missing" else []) + ["patterns"]
+        for group in groups:
+            for pattern, text in (self.notes.get(group) or {}).items():
+                if fnmatch.fnmatchcase(case, pattern):
+                    return str(text)
         return str(self.notes.get("default", "TODO: explain this disagreement."))
 
     def validation(self) -> dict:
         rows = []
         for r in self.table("validation"):
             status, rel = classify(r)
-            note = self.note_for(r["case"]) if status in ("over", "disagree", "missing") else ""
+            note = (self.note_for(r["case"], status) if status in ("over", "disagree", "missing")
+                    else "")
             rows.append({"case": r["case"], "thesis": r.get("thesis", ""),
                          "ours": r.get("ours", "") or "–", "unit": r.get("unit", ""),
                          "difference": r.get("difference", "") or "–", "rel": rel,
