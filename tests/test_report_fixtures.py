@@ -157,7 +157,6 @@ def _write_csv(path: Path, columns, rows) -> None:
 
 def _lib():
     import sys
-
     import types
 
     scripts = str(REPO / "workflow" / "scripts")
