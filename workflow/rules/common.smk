@@ -5,7 +5,6 @@
 
 import difflib
 import json
-import math
 import re
 import sys
 from decimal import Decimal, InvalidOperation
