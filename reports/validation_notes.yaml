@@ -48,8 +48,8 @@ patterns:
     options τ > 0 only appears near φ10 at large radius, so region III is smaller or absent
     (the rest of δ < 0 is I''); the δ0 line also lies lower than in the thesis (next item).
   "Table 4-[46] *, delta0: *": >-
-    TODO (lead): our δ0 = ξ∞ line lies at a lower speed than the thesis's (about 40 km/h
-    against 58-72 km/h). δ0 is where the rear slip outgrows the front slip enough to cancel the
+    TODO (lead): our δ0 = ξ∞ line lies at a lower speed than the thesis's (compare the rows
+    below). δ0 is where the rear slip outgrows the front slip enough to cancel the
     kinematic steer; its speed is set by the front/rear slip balance, i.e. by N0 (calibrated on
     φ10 only), the camber stiffnesses and the front camber β (the appendix feeds φ to the front
     tyre). Not yet checked which one moves it.
