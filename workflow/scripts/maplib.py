@@ -141,14 +141,21 @@ def inverse_ratio(ratio):
 
 
 def _interp(m: Map, values2d, roll, radius):
-    """Bilinear interpolation of a (roll, radius) field at points."""
-    from scipy.interpolate import RegularGridInterpolator
-
+    """Bilinear interpolation of a (roll, radius) field at points; nan outside the grid."""
+    roll, radius = np.asarray(roll, float), np.asarray(radius, float)
     if m.roll.size < 2 or m.radius.size < 2:
-        return np.full(np.shape(roll), np.nan)
-    fn = RegularGridInterpolator((m.roll, m.radius), values2d, bounds_error=False,
-                                 fill_value=np.nan)
-    return fn(np.column_stack([roll, radius]))
+        return np.full(roll.shape, np.nan)
+    i = np.clip(np.searchsorted(m.roll, roll, side="right") - 1, 0, m.roll.size - 2)
+    j = np.clip(np.searchsorted(m.radius, radius, side="right") - 1, 0, m.radius.size - 2)
+    t = (roll - m.roll[i]) / (m.roll[i + 1] - m.roll[i])
+    u = (radius - m.radius[j]) / (m.radius[j + 1] - m.radius[j])
+    v = np.asarray(values2d, float)
+    out = ((1 - t) * (1 - u) * v[i, j] + t * (1 - u) * v[i + 1, j]
+           + (1 - t) * u * v[i, j + 1] + t * u * v[i + 1, j + 1])
+    eps = 1e-9
+    outside = ((roll < m.roll[0] - eps) | (roll > m.roll[-1] + eps)
+               | (radius < m.radius[0] - eps) | (radius > m.radius[-1] + eps))
+    return np.where(outside, np.nan, out)
 
 
 def contour(m: Map, values2d, level):
