@@ -165,3 +165,24 @@ def test_templates_autoescape_and_strict():
     assert env.autoescape is True and env.undefined is jinja2.StrictUndefined
     with pytest.raises(jinja2.UndefinedError):
         env.from_string("{{ missing }}").render()
+
+
+def test_a_run_with_only_the_vehicle_comparison_renders(synth, tmp_path):
+    """Every study but the comparison disabled: the chapters say so instead of failing."""
+    import json
+
+    results = tmp_path / "results"
+    shutil.copytree(synth["results"], results)
+    manifest = json.loads((results / "manifest.json").read_text())
+    keep = [v for v in manifest if v["study"] == "comparison"]
+    (results / "manifest.json").write_text(json.dumps(keep))
+    for name in ("perturbation", "powertrain", "posture", "camber", "options", "validation"):
+        (results / "tables" / f"{name}.csv").unlink()
+    shutil.rmtree(results / "figures" / "studies")
+    make_figures(results)
+    stats = render(results, synth["cfg"], synth["vdir"], tmp_path / "r.html")
+    h = (tmp_path / "r.html").read_text(encoding="utf-8")
+    assert stats["chapters"] == 10
+    assert "No perturbation variants in this run" in h
+    assert "No banked-road variants in this run" in h
+    assert "No model-option variants in this run" in h

@@ -128,9 +128,10 @@ def findings(d: dict) -> list[str]:
         out.append(f"Road bank angle against φ10: {sw}.")
     if d["torque"] and d["torque"]["rows"]:
         hi = max(d["torque"]["rows"], key=lambda r: (float(r["radius"]), float(r["speed"])))
+        (n1, v1), (n2, v2) = hi["top2"]
         out.append(f"{d['torque']['label']} at R = {hi['radius']} m and {hi['speed']} km/h: "
-                   f"total steering torque {hi['total']} N m; its largest part is "
-                   f"{hi['dominant']}.")
+                   f"the two largest torque parts are {n1} ({v1} N m) and {n2} ({v2} N m), "
+                   f"while the total the rider holds is {hi['total']} N m.")
     chars = {c["id"]: c for c in d["characteristics"]}
     for o in d["validation"]["options"]:
         regs = [r["name"].removeprefix("region ") for r in o["regions"] if r["kind"] == "region"]

@@ -20,6 +20,11 @@ DIRECTION = {"up": "↑ up", "down": "↓ down", "unchanged": "= unchanged", "mi
              "absent": "– absent", "": "–"}
 LINE_LABEL = {"phi10": "line φ10", "delta0": "line δ0 = ξ∞", "tau0": "line τ0", "xi1": "line ξ1"}
 CHARACTERISTIC_VEHICLES = ("motorcycle1", "grand_king")
+# The thesis's verdict per region and line (Table 4-4, last column; 5-9 for I', I'').
+SUITABILITY = {"I": "suitable", "II": "acceptable", "III": "unsuitable",
+               "IV": "invalid: beyond φ10 or outside the tyres' envelope",
+               "I'": "under-steer (banked road)", "I''": "δ < 0 held with τ < 0",
+               "tau0": "suitable", "delta0": "unsuitable (critical steer)"}
 EFFECT_CASE = re.compile(r"^(Table [0-9-]+) (.+): (torque|tau0 line|steering ratio|"
                          r"xi-infinity line)$")
 EFFECT_KEY = {"torque": "torque", "tau0 line": "tau0", "steering ratio": "ratio",
@@ -115,8 +120,7 @@ class Context:
                         "R": rng(r.get("R_min_m"), r.get("R_max_m")),
                         "V": rng(r.get("V_min_kmh"), r.get("V_max_kmh")),
                         "phi": rng(r.get("roll_min_deg"), r.get("roll_max_deg"), 1),
-                        "note": "does not occur" if absent else
-                        ("beyond φ10 or invalid" if r["name"] == "IV" else "")})
+                        "note": "does not occur" if absent else SUITABILITY.get(r["name"], "")})
         return out
 
     def variant_block(self, v: dict, maps: bool = True) -> dict:
@@ -269,9 +273,12 @@ class Context:
             for i, s in enumerate(b["speeds"]):
                 parts = [b["parts"][k][i] for k, _ in rd.TORQUE_PARTS]
                 big = max(range(len(parts)), key=lambda j: abs(parts[j]))
+                order = sorted(range(len(parts)), key=lambda j: -abs(parts[j]))
                 rows.append({"radius": f"{r:g}", "speed": f"{s:.0f}",
                              "parts": [f"{p:.2f}" for p in parts], "total": f"{b['total'][i]:.2f}",
-                             "dominant": rd.TORQUE_PARTS[big][1]})
+                             "dominant": rd.TORQUE_PARTS[big][1],
+                             "top2": [(rd.TORQUE_PARTS[j][1], f"{parts[j]:+.1f}")
+                                      for j in order[:2]]})
         return {"label": self.label(v), "img": self.fig("studies/torque_parts.png"),
                 "rows": rows, "names": [n for _, n in rd.TORQUE_PARTS],
                 "radii": [f"{r:g}" for r in rp.TORQUE_RADII]}
