@@ -81,7 +81,7 @@ def test_validation_covers_every_published_row(tiny_run):
     assert list(rows[0]) == ["case", "thesis", "ours", "unit", "difference"]
     cases = {r["case"] for r in rows}
     assert {s["case"] for s in thesis["scalars"]} <= cases
-    n_regions = sum(2 * len(q) for t in thesis["regions"] for q in t["rows"].values())
+    n_regions = sum(2 * (len(q) - 1) + 1 for t in thesis["regions"] for q in t["rows"].values())
     assert len(rows) == len(thesis["scalars"]) + 4 * len(thesis["effects"]) + n_regions
     by_case = {r["case"]: r for r in rows}
     gk = by_case["phi10 Grand King"]

@@ -65,36 +65,38 @@ effects:
   - {source: "Table 5-8", name: "rider lean in 15 deg", table: posture, where: {key: lean_in_15}, torque: up, tau0_line: down, ratio: up, xi_inf_line: down}
   - {source: "Table 5-8", name: "rider lean out 15 deg", table: posture, where: {key: lean_out_15}, torque: down, tau0_line: up, ratio: up, xi_inf_line: down}
 
-# Region tables: [min, max] of R (m), V (km/h), roll (deg) for each region / line.
+# Region tables: [min, max] of R (m), V (km/h), roll (deg) for each region / line, and the
+# signs of steer, torque and the class of the steering ratio ("mixed": the table gives a range
+# of both signs, e.g. Table 5-9's tau0 ratio "-inf ~ inf").
 # `variant`: base:<vehicle> = that vehicle with rider on a flat road; camber:bank = the banked run.
 regions:
   - source: "Table 4-4"
     name: Motorcycle 1
     variant: "base:motorcycle1"
     rows:
-      I: {R: [5, 300], V: [5, 60], roll: [0.1, 24]}
-      tau0: {R: [10, 300], V: [27, 60], roll: [2, 24]}
-      II: {R: [10, 300], V: [27, 85], roll: [2, 25]}
-      delta0: {R: [80, 300], V: [72, 85], roll: [8, 25]}
-      III: {R: [80, 300], V: [72, 120], roll: [8, 25]}
+      I: {R: [5, 300], V: [5, 60], roll: [0.1, 24], signs: ["> 0", "< 0", "> 1"]}
+      tau0: {R: [10, 300], V: [27, 60], roll: [2, 24], signs: ["> 0", "= 0", "> 1"]}
+      II: {R: [10, 300], V: [27, 85], roll: [2, 25], signs: ["> 0", "> 0", "> 1"]}
+      delta0: {R: [80, 300], V: [72, 85], roll: [8, 25], signs: ["= 0", "> 0", "inf"]}
+      III: {R: [80, 300], V: [72, 120], roll: [8, 25], signs: ["< 0", "> 0", "< 0"]}
   - source: "Table 4-6"
     name: Grand King
     variant: "base:grand_king"
     rows:
-      I: {R: [5, 300], V: [5, 25], roll: [0.1, 20]}
-      tau0: {R: [5, 300], V: [17, 25], roll: [1, 20]}
-      II: {R: [5, 300], V: [17, 68], roll: [1, 24.4]}
-      delta0: {R: [60, 300], V: [58, 68], roll: [8, 24.4]}
-      III: {R: [60, 300], V: [58, 120], roll: [8, 24.4]}
+      I: {R: [5, 300], V: [5, 25], roll: [0.1, 20], signs: ["> 0", "< 0", "> 1"]}
+      tau0: {R: [5, 300], V: [17, 25], roll: [1, 20], signs: ["> 0", "= 0", "> 1"]}
+      II: {R: [5, 300], V: [17, 68], roll: [1, 24.4], signs: ["> 0", "> 0", "> 1"]}
+      delta0: {R: [60, 300], V: [58, 68], roll: [8, 24.4], signs: ["= 0", "> 0", "inf"]}
+      III: {R: [60, 300], V: [58, 120], roll: [8, 24.4], signs: ["< 0", "> 0", "< 0"]}
   - source: "Table 5-9"
     name: Grand King, road bank 10 deg
     variant: "camber:bank"
     rows:
-      I: {R: [5, 300], V: [13, 110], roll: [1.5, 16]}
-      tau0: {R: [20, 300], V: [40, 87], roll: [16, 24]}
-      II: {R: [20, 125], V: [40, 87], roll: [16, 24]}
-      delta0: {R: [68, 300], V: [75, 110], roll: [8, 24]}
-      III: {R: [68, 250], V: [75, 120], roll: [16, 24]}
-      "I''": {R: [125, 300], V: [87, 120], roll: [8, 16]}
-      xi1: {R: [5, 300], V: [13, 87], roll: [1.5, 2.5]}
-      "I'": {R: [5, 300], V: [5, 87], roll: [-10, 2.5]}
+      I: {R: [5, 300], V: [13, 110], roll: [1.5, 16], signs: ["> 0", "< 0", "> 1"]}
+      tau0: {R: [20, 300], V: [40, 87], roll: [16, 24], signs: ["> 0", "= 0", "mixed"]}
+      II: {R: [20, 125], V: [40, 87], roll: [16, 24], signs: ["> 0", "> 0", "> 1"]}
+      delta0: {R: [68, 300], V: [75, 110], roll: [8, 24], signs: ["= 0", "mixed", "inf"]}
+      III: {R: [68, 250], V: [75, 120], roll: [16, 24], signs: ["< 0", "> 0", "< 0"]}
+      "I''": {R: [125, 300], V: [87, 120], roll: [8, 16], signs: ["< 0", "< 0", "< 0"]}
+      xi1: {R: [5, 300], V: [13, 87], roll: [1.5, 2.5], signs: ["> 0", "< 0", "= 1"]}
+      "I'": {R: [5, 300], V: [5, 87], roll: [-10, 2.5], signs: ["> 0", "< 0", "0..1"]}

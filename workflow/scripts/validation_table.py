@@ -30,6 +30,11 @@ def number(text):
     return value
 
 
+def sign_class(text):
+    """Our sign or ratio-class cell; several classes at once read as 'mixed'."""
+    return "mixed" if " / " in text else text
+
+
 rows = []
 for item in thesis["scalars"]:
     row = find(item["table"], item["where"])
@@ -61,6 +66,16 @@ for item in thesis["regions"]:
             ours_rows = {r["name"]: r for r in csv.DictReader(fh)}
     for name, quantities in item["rows"].items():
         ours_row = ours_rows.get(name)
+        quantities = dict(quantities)
+        signs = quantities.pop("signs", None)
+        if signs:
+            found = ours_row and int(ours_row["count"]) > 0
+            ours = " / ".join(sign_class(ours_row[c]) for c in ("steer", "torque", "ratio")) \
+                if found else ""
+            theirs = " / ".join(signs)
+            verdict = ("agree" if ours == theirs else "disagree") if found else "n/a (absent)"
+            rows.append([f"{item['source']} {item['name']}, {name}: signs of steer / torque / "
+                         "ratio", theirs, ours, "sign", verdict])
         for q, (lo, hi) in quantities.items():
             col_lo, col_hi, unit = UNITS[q]
             for end, col, value in (("min", col_lo, lo), ("max", col_hi, hi)):
