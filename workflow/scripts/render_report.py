@@ -147,11 +147,19 @@ def findings(d: dict) -> list[str]:
         out.append(text)
     v = d["validation"]
     if v["rows"]:
+        def tally(rows):
+            return sum(r["status"] == "ok" for r in rows), sum(r["status"] == "over" for r in rows)
+
+        ranges = [r for r in v["rows"]
+                  if r["case"].startswith("Table") and r["unit"] != "direction"]
+        scalars = [r for r in v["rows"] if not r["case"].startswith("Table")]
         c = v["counts"]
-        out.append(f"Validation: of {c['ok'] + c['over']} published numbers, {c['ok']} are "
-                   f"matched within 5 % and {c['over']} are not; of {c['agree'] + c['disagree']} "
-                   f"published effect directions, {c['agree']} agree; {c['missing']} values "
-                   "could not be computed. Each mismatch is listed in the validation chapter.")
+        (s_ok, s_over), (r_ok, r_over) = tally(scalars), tally(ranges)
+        out.append(f"Validation: of {s_ok + s_over} published values (φ10, speeds) {s_ok} are "
+                   f"matched within 5 %; of {r_ok + r_over} region-table range ends {r_ok}; of "
+                   f"{c['agree'] + c['disagree']} effect directions {c['agree']} agree; "
+                   f"{c['missing']} published values have no counterpart here (a line or region "
+                   "that does not occur). Each mismatch is explained in the validation chapter.")
     return out
 
 
