@@ -42,3 +42,8 @@ lines = lib.characteristic_lines(m, phi_states)
 lib.write_json(sm.output.lines, lib.lines_json(sm.wildcards.variant,
                                                f10 if np.isfinite(f10) else None, lines))
 lib.write_csv(sm.output.regions, lib.REGION_COLUMNS, lib.region_rows(m, lines), digits=6)
+valid = np.asarray(columns["valid"], bool)
+residual = np.asarray(columns["residual"], float)[valid]
+lib.note(sm, f"{sm.wildcards.variant}: {valid.size} states, {int(valid.sum())} valid, "
+             f"phi10 = {f10:.3f} deg, largest residual of a valid state = "
+             f"{(residual.max() if residual.size else float('nan')):.3g}")
