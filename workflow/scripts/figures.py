@@ -286,6 +286,8 @@ def bars_figure(labels: list[str], values: list[float | None], ylabel: str, titl
     x = np.arange(len(labels))
     series = [(values, OKABE[0], label)] + ([(ref, OKABE[4], ref_label)] if ref else [])
     w = 0.8 / len(series)
+    top = max([v for vals, _, _ in series for v in vals if v is not None] or [1.0])
+    ax.set_ylim(0, 1.25 * top)  # head room for the value labels and the legend
     for k, (vals, colour, name) in enumerate(series):
         vals = np.array([np.nan if v is None else v for v in vals], float)
         xs = x + (k - (len(series) - 1) / 2) * w
@@ -294,7 +296,7 @@ def bars_figure(labels: list[str], values: list[float | None], ylabel: str, titl
             if np.isfinite(v):
                 ax.text(xi, v, f"{v:.1f}", ha="center", va="bottom", fontsize=7)
     if ref:
-        ax.legend(loc="lower right")
+        ax.legend(loc="upper left", ncol=2)
     ax.set_xticks(x, [tex_safe(s) for s in labels], rotation=15, ha="right")
     ax.set_ylabel(ylabel)
     ax.set_title(tex_safe(title))
