@@ -178,7 +178,8 @@ def test_a_run_with_only_the_vehicle_comparison_renders(synth, tmp_path):
     (results / "manifest.json").write_text(json.dumps(keep))
     for name in ("perturbation", "powertrain", "posture", "camber", "options", "validation"):
         (results / "tables" / f"{name}.csv").unlink()
-    shutil.rmtree(results / "figures" / "studies")
+    for p in (results / "figures").glob("study-*.png"):
+        p.unlink()
     make_figures(results)
     stats = render(results, synth["cfg"], synth["vdir"], tmp_path / "r.html")
     h = (tmp_path / "r.html").read_text(encoding="utf-8")

@@ -275,7 +275,7 @@ def make_figures(results: Path, bank_deg: float = 10.0) -> None:
     manifest = report_data.load_manifest(results)
     for v in report_plan.figure_variants(manifest, bank_deg):
         plot_variant.main(results, v["id"], v["label"])
-    plot_studies.main(results, results / "figures" / "studies", bank_deg)
+    plot_studies.main(results, results / "figures", bank_deg)
 
 
 def render(results: Path, config_file: Path, vehicles_dir: Path, out: Path) -> dict:

@@ -38,13 +38,13 @@ rule plot_variant:
         code=FIGURE_CODE,
     output:
         maps=report(
-            "results/figures/variants/{variant}_maps.png",
+            "results/figures/{variant}_maps.png",
             caption="../../reports/captions/variant_maps.rst",
             category="Contour maps",
             labels={"variant": "{variant}", "figure": "contour maps"},
         ),
         chart=report(
-            "results/figures/variants/{variant}_chart.png",
+            "results/figures/{variant}_chart.png",
             caption="../../reports/captions/variant_chart.rst",
             category="Characteristic charts",
             labels={"variant": "{variant}", "figure": "characteristic chart"},

@@ -132,4 +132,4 @@ if "snakemake" in globals():
     Path(sm.log[0]).parent.mkdir(parents=True, exist_ok=True)
     Path(sm.log[0]).write_text(f"{len(sm.output)} study figures\n")
 elif __name__ == "__main__":
-    main(Path(sys.argv[1]), Path(sys.argv[1]) / "figures" / "studies")
+    main(Path(sys.argv[1]), Path(sys.argv[1]) / "figures")

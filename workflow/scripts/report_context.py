@@ -194,7 +194,7 @@ class Context:
             key = f"perturb_{e['vehicle']}_{e['parameter']}"
             groups.append({"parameter": e["parameter"], "key": key,
                            "vehicle": self.label(e["base"]) if e["base"] else e["vehicle"],
-                           "img": self.fig(f"studies/{key}.png"),
+                           "img": self.fig(f"study-{key}.png"),
                            "base_phi10": f1(self.phi10(e["base"]["id"])) if e["base"] else "–",
                            "rows": [self.effect(r, f"×{num(r['factor']):g}") for r in mine]})
         return {"groups": groups}
@@ -213,14 +213,14 @@ class Context:
                         "empty": self.variant_block(e["empty"], maps=False) if e["empty"]
                         else None})
         return {"vehicles": out, "rows": rows, "radii": [f"{r:g}" for r in radii],
-                "phi10_img": self.fig("studies/vehicles_phi10.png") if out else None}
+                "phi10_img": self.fig("study-vehicles_phi10.png") if out else None}
 
     def overlays(self, kind: str, prefix: str) -> list[dict]:
         out = []
         for v in rp.of_kind(self.manifest, kind):
             base = rp.base_of(v, self.manifest)
             out.append({"label": self.label(v), "key": f"{prefix}_{v['id']}",
-                        "img": self.fig(f"studies/{prefix}_{v['id']}.png"),
+                        "img": self.fig(f"study-{prefix}_{v['id']}.png"),
                         "base": self.label(base) if base else "–"})
         return out
 
@@ -244,7 +244,7 @@ class Context:
         return {"entries": self.overlays("posture", "posture"), "rows": out,
                 "roll": f"{float(check.get('roll_deg', 15)):g}",
                 "radius": f"{float(check.get('radius_m', 30)):g}",
-                "speed_img": self.fig("studies/posture_speed.png") if rows else None}
+                "speed_img": self.fig("study-posture_speed.png") if rows else None}
 
     def camber(self) -> dict:
         main = rp.main_banked(self.manifest, self.bank_deg)
@@ -259,8 +259,8 @@ class Context:
         return {"main": self.variant_block(main), "sweep": sweep,
                 "radii": [f"{r:g}" for r in radii],
                 "overlay": {"key": f"bank_{main['id']}", "label": self.label(main),
-                            "img": self.fig(f"studies/bank_{main['id']}.png")},
-                "sweep_img": self.fig("studies/bank_sweep.png")}
+                            "img": self.fig(f"study-bank_{main['id']}.png")},
+                "sweep_img": self.fig("study-bank_sweep.png")}
 
     def torque(self) -> dict | None:
         v = rp.torque_variant(self.manifest)
@@ -279,7 +279,7 @@ class Context:
                              "dominant": rd.TORQUE_PARTS[big][1],
                              "top2": [(rd.TORQUE_PARTS[j][1], f"{parts[j]:+.1f}")
                                       for j in order[:2]]})
-        return {"label": self.label(v), "img": self.fig("studies/torque_parts.png"),
+        return {"label": self.label(v), "img": self.fig("study-torque_parts.png"),
                 "rows": rows, "names": [n for _, n in rd.TORQUE_PARTS],
                 "radii": [f"{r:g}" for r in rp.TORQUE_RADII]}
 
@@ -311,7 +311,7 @@ class Context:
             if v is None:
                 continue
             options.append(dict(self.effect(r, self.label(v)), key=f"option_{v['id']}",
-                                img=self.fig(f"studies/option_{v['id']}.png"), id=v["id"],
+                                img=self.fig(f"study-option_{v['id']}.png"), id=v["id"],
                                 vehicle=v["vehicle"],
                                 regions=self.regions(v["id"]),
                                 geometry=r.get("geometry"), equations=r.get("equations")))

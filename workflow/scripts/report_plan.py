@@ -101,7 +101,7 @@ def torque_variant(manifest: list[dict]) -> dict | None:
 
 
 def variant_figures(vid: str) -> dict[str, str]:
-    return {"maps": f"variants/{vid}_maps.png", "chart": f"variants/{vid}_chart.png"}
+    return {"maps": f"{vid}_maps.png", "chart": f"{vid}_chart.png"}
 
 
 def study_figures(manifest: list[dict], bank_deg: float = 10.0) -> list[dict]:
@@ -109,31 +109,31 @@ def study_figures(manifest: list[dict], bank_deg: float = 10.0) -> list[dict]:
     figs = []
     plain_base = [e for e in vehicles(manifest) if e["base"]]
     if plain_base:
-        figs.append({"key": "vehicles_phi10", "file": "studies/vehicles_phi10.png",
+        figs.append({"key": "vehicles_phi10", "file": "study-vehicles_phi10.png",
                      "type": "vehicles_phi10"})
     for e in perturbations(manifest):
         figs.append({"key": f"perturb_{e['vehicle']}_{e['parameter']}",
-                     "file": f"studies/perturb_{e['vehicle']}_{e['parameter']}.png",
+                     "file": f"study-perturb_{e['vehicle']}_{e['parameter']}.png",
                      "type": "perturb", "vehicle": e["vehicle"], "parameter": e["parameter"]})
     for k in ("bodies", "posture"):
         for v in of_kind(manifest, k):
-            figs.append({"key": f"{k}_{v['id']}", "file": f"studies/{k}_{v['id']}.png",
+            figs.append({"key": f"{k}_{v['id']}", "file": f"study-{k}_{v['id']}.png",
                          "type": "overlay", "variant": v["id"]})
     if of_kind(manifest, "posture"):
-        figs.append({"key": "posture_speed", "file": "studies/posture_speed.png",
+        figs.append({"key": "posture_speed", "file": "study-posture_speed.png",
                      "type": "posture_speed"})
     main = main_banked(manifest, bank_deg)
     for v in [main] if main else []:
-        figs.append({"key": f"bank_{v['id']}", "file": f"studies/bank_{v['id']}.png",
+        figs.append({"key": f"bank_{v['id']}", "file": f"study-bank_{v['id']}.png",
                      "type": "overlay", "variant": v["id"]})
     if banked(manifest):
-        figs.append({"key": "bank_sweep", "file": "studies/bank_sweep.png", "type": "bank_sweep"})
+        figs.append({"key": "bank_sweep", "file": "study-bank_sweep.png", "type": "bank_sweep"})
     for v in option_variants(manifest):
         if base_of(v, manifest):
-            figs.append({"key": f"option_{v['id']}", "file": f"studies/option_{v['id']}.png",
+            figs.append({"key": f"option_{v['id']}", "file": f"study-option_{v['id']}.png",
                          "type": "overlay", "variant": v["id"]})
     tv = torque_variant(manifest)
     if tv:
-        figs.append({"key": "torque_parts", "file": "studies/torque_parts.png",
+        figs.append({"key": "torque_parts", "file": "study-torque_parts.png",
                      "type": "torque_parts", "variant": tv["id"]})
     return figs
