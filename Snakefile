@@ -13,6 +13,7 @@ configfile: "config/config.yaml"
 include: "workflow/rules/common.smk"
 include: "workflow/rules/maps.smk"
 include: "workflow/rules/studies.smk"
+include: "workflow/rules/diagnostics.smk"
 include: "workflow/rules/report.smk"
 
 
@@ -21,4 +22,8 @@ rule all:
     input:
         "results/manifest.json",
         "results/tables/validation.csv",
+        branch(
+            lookup(dpath="reproduction/enabled", within=config, default=False),
+            then="results/tables/reproduction.csv",
+        ),
         "reports/report.html",

@@ -120,3 +120,12 @@ options:
   runs:
     - {geometry: exact, equations: printed}
     - {geometry: thesis, equations: appendix}
+
+# Diagnostic for the validation chapter (SPEC section 7): every flat-road variant re-run with the
+# appendix program's choices, including its rear tyre inversion with the front D0 (`Dyr/D0f`),
+# N0 recalibrated on the same single published case. Never used for the studies above.
+reproduction:
+  enabled: true
+  calibration_vehicle: grand_king
+  calibration_phi10_deg: 24.4     # thesis section 4-2
+  speed_check: {roll_deg: 15, radius_m: 30}

@@ -208,3 +208,18 @@ properties:
           properties:
             geometry: {$ref: "#/definitions/geometry"}
             equations: {$ref: "#/definitions/equations"}
+  reproduction:
+    type: object
+    additionalProperties: false
+    required: [calibration_vehicle, calibration_phi10_deg]
+    properties:
+      enabled: {type: boolean, default: true}
+      calibration_vehicle: {$ref: "#/definitions/vehicle_id"}
+      calibration_phi10_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90, description: "a roll angle in (0, 90) deg"}
+      speed_check:
+        type: object
+        additionalProperties: false
+        required: [roll_deg, radius_m]
+        properties:
+          roll_deg: {type: number, exclusiveMinimum: -90, exclusiveMaximum: 90}
+          radius_m: {type: number, exclusiveMinimum: 0}

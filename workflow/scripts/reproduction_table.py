@@ -1,0 +1,58 @@
+"""results/tables/reproduction.csv: can the thesis's own numbers be reproduced?
+
+For every flat-road variant, phi10 and the Fig 5-15 speed (R = 30 m, roll = 15 deg) with our
+model (the run's options) beside the same with the appendix program's choices, including its
+rear Magic-Formula inversion with the front tyre's D0 (`Dyr/D0f`, SPEC section 7). N0 is
+recalibrated for that variant on the same single published case (Grand King phi10 = 24.4 deg),
+so every other number is a prediction of "the thesis's program". A diagnostic of the thesis,
+never used for our studies.
+"""
+
+import csv
+import json
+import math
+from pathlib import Path
+
+import maplib as lib
+
+lib.use_workdir_solver()
+
+from solver import load_vehicle, phi10, solve  # noqa: E402
+from solver.calibration import calibrate_nominal_load  # noqa: E402
+from solver.variants import build_variant  # noqa: E402
+
+sm = snakemake  # noqa: F821 (injected by Snakemake)
+cfg = sm.params.reproduction
+manifest = json.loads(Path(sm.input.manifest).read_text(encoding="utf-8"))
+files = {Path(p).stem: p for p in sm.input.vehicles}
+THESIS = {"equations": "appendix", "rear_d0_typo": True}
+
+base = load_vehicle(files[cfg["calibration_vehicle"]])
+n0 = calibrate_nominal_load(base, cfg["calibration_phi10_deg"], **THESIS)
+roll, radius = cfg["speed_check"]["roll_deg"], cfg["speed_check"]["radius_m"]
+
+rows = []
+for item in sorted(manifest, key=lambda v: v["id"]):
+    if item["bank_deg"] != 0 or item["geometry"] != "thesis" or item["equations"] != "printed":
+        continue
+    ours = build_variant(load_vehicle(files[item["vehicle"]]), item["spec"])
+    theirs = build_variant(load_vehicle(files[item["vehicle"]]).with_params(N0_f=n0, N0_r=n0),
+                           item["spec"])
+    values = []
+    for vehicle, options in ((ours, {}), (theirs, THESIS)):
+        f10 = phi10(vehicle, **options)
+        speed = solve(vehicle, roll_deg=roll, radius_m=radius, phi10_deg=90.0,
+                      **options).fields["speed_kmh"][0]
+        values += [f10, float(speed)]
+    rows.append([item["id"], *("" if not math.isfinite(x) else f"{x:.4f}" for x in values)])
+
+Path(sm.output.table).parent.mkdir(parents=True, exist_ok=True)
+with open(sm.output.table, "w", newline="", encoding="utf-8") as handle:
+    writer = csv.writer(handle, lineterminator="\n")
+    writer.writerow(["variant", "phi10_ours_deg", "speed_ours_kmh", "phi10_thesis_program_deg",
+                     "speed_thesis_program_kmh"])
+    writer.writerows(rows)
+with open(sm.output.meta, "w", encoding="utf-8") as handle:
+    json.dump({"N0_thesis_program_N": round(n0, 2), "calibration": cfg,
+               "options": THESIS}, handle, indent=1, sort_keys=True)
+    handle.write("\n")
