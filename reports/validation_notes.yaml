@@ -12,6 +12,10 @@ default: >-
   printed equations (tyre-moment sign, front camber, rear D0 typo); our reading of the tables.
 cases: {}
 missing_patterns:
+  "*: signs of *": >-
+    This region or line does not occur in our results, so it has no signs to compare; see the
+    region-table items below for why the τ0 line and region II (and for Motorcycle 1 region III)
+    are missing with the default options.
   "*: tau0 line": >-
     'n/a (absent)' is a property of where the τ0 line lies, not a measured disagreement: the
     direction rule compares the two lines' speeds at the radii both cross (line_radii_m, else
@@ -21,6 +25,11 @@ missing_patterns:
     out of the envelope. The thesis's τ0 line lies at low speed; see the region-table items
     below for why ours does not.
 patterns:
+  "*: signs of *": >-
+    TODO (lead): the signs of δ / τ / ξ in a region or on a line differ from the thesis's where
+    our torque has the other sign: with the default options τ stays negative up to the δ0 line
+    (see the τ0 item below), so on δ0 and in the regions next to it our τ < 0 where the thesis
+    has τ > 0. To be confirmed row by row against the appendix-equations variant.
   "*: tau0 line": >-
     TODO (lead): with the default options our τ0 line lies at large radius and high speed,
     where the thesis's lies at low speed (see the region-table items); the two are not the same

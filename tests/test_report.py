@@ -94,6 +94,7 @@ def test_summary_numbers_come_from_the_data(synth):
     assert "Motorcycle 1 26.4°" in summary  # phi10 = 24 * 1.1 in the synthetic data
     assert "Kymco Grand King 125 24.0°" in summary
     assert "Validation: of 3 published values (φ10, speeds) 2 are matched within 5 %" in summary
+    assert "of 2 effect directions 1 agree; of 1 region and line signs 1 agree" in summary
 
 
 def test_no_timestamps_or_machine_paths(synth):

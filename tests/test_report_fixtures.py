@@ -261,6 +261,8 @@ def _tables(lib, out: Path, manifest, data) -> None:
         ["Table 4-7 p x1.2: torque", "up", "down", "direction", "disagree"],
         ["Table 4-7 p x1.2: tau0 line", "down", "down", "direction", "agree"],
         ["Table 4-4 Motorcycle 1, II: V max", 85, "", "km/h", ""],
+        ["Table 4-4 Motorcycle 1, I: signs of steer / torque / ratio", "> 0 / < 0 / > 1",
+         "> 0 / < 0 / > 1", "sign", "agree"],
     ])
 
 

@@ -111,6 +111,11 @@ def contour_map(ax, df, field, label, levels, cmap, fmt) -> None:
             Z = np.where(np.isinf(Z), 0.0, 1.0 / Z)
         levels = np.sort([0.0 if np.isinf(x) else 1.0 / x for x in XI_LEVELS])
         fmt = _xi_label
+    elif field == "roll_deg":  # banked roads have negative roll too
+        finite = Z[np.isfinite(Z)]
+        lo = float(np.floor(finite.min() / 2.5) * 2.5) if finite.size else 0.0
+        hi = float(np.ceil(finite.max() / 2.5) * 2.5) if finite.size else 30.0
+        levels = np.arange(min(lo, 0.0), max(hi, 2.5) + 1e-9, 2.5)
     elif field == "steer_deg":
         levels = np.array([-5, -2, -1, -0.5, -0.2, -0.1, -0.05, 0, 0.05, 0.1, 0.2, 0.5, 1,
                            2, 5, 10, 20])

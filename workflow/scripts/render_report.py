@@ -155,9 +155,11 @@ def findings(d: dict) -> list[str]:
         scalars = [r for r in v["rows"] if not r["case"].startswith("Table")]
         c = v["counts"]
         (s_ok, s_over), (r_ok, r_over) = tally(scalars), tally(ranges)
+        signs = (f"; of {c['sign_n']} region and line signs {c['sign_agree']} agree"
+                 if c["sign_n"] else "")
         out.append(f"Validation: of {s_ok + s_over} published values (φ10, speeds) {s_ok} are "
                    f"matched within 5 %; of {r_ok + r_over} region-table range ends {r_ok}; of "
-                   f"{c['agree'] + c['disagree']} effect directions {c['agree']} agree; "
+                   f"{c['direction_n']} effect directions {c['direction_agree']} agree{signs}; "
                    f"{c['missing']} published values have no counterpart here (a line or region "
                    "that does not occur). Each mismatch is explained in the validation chapter.")
     return out

@@ -324,6 +324,11 @@ class Context:
         limits = self.table("limits")
         counts = {s: sum(1 for r in rows if r["status"] == s)
                   for s in ("ok", "over", "agree", "disagree", "missing")}
+        for unit in ("direction", "sign"):
+            counts[f"{unit}_agree"] = sum(1 for r in rows
+                                          if r["unit"] == unit and r["status"] == "agree")
+            counts[f"{unit}_n"] = sum(1 for r in rows if r["unit"] == unit
+                                      and r["status"] in ("agree", "disagree"))
         return {"rows": rows, "counts": counts, "n_flag": sum(r["flag"] for r in rows),
                 "explanations": explanations,
                 "options": options, "limits": limits,
@@ -352,8 +357,9 @@ class Context:
 
 def classify(row: dict) -> tuple[str, str]:
     """Validation status of one row: ok / over (> 5 %) / agree / disagree / missing."""
-    if row.get("unit") == "direction":
-        verdict = row.get("difference", "")
+    verdict = str(row.get("difference", ""))
+    if row.get("unit") in ("direction", "sign") or verdict in ("agree", "disagree") \
+            or verdict.startswith("n/a"):
         return (verdict if verdict in ("agree", "disagree") else "missing"), "–"
     thesis, ours = num(row.get("thesis")), num(row.get("ours"))
     if thesis is None or ours is None:
