@@ -66,6 +66,11 @@ def test_html_in_names_is_escaped_everywhere(synth):
     assert "&lt;i&gt;with markup&lt;/i&gt; &amp; an ampersand" in h
 
 
+def test_reproduction_table_when_the_pipeline_writes_one(synth):
+    section = synth["html"].split('id="sec-reproduction"')[1].split('id="sec-limits"')[0]
+    assert "N<sub>0</sub> = 432.0 N" in section and "-1.60" in section
+
+
 def test_added_vehicle_appears_without_template_change(synth):
     h = synth["html"]
     assert 'id="sec-vehicle-evil"' in h

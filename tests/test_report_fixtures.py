@@ -254,6 +254,12 @@ def _tables(lib, out: Path, manifest, data) -> None:
                                      *effect_cols],
                [["grand_king-exact-printed", "grand_king", "grand_king", "exact", "printed",
                  *eff("grand_king", "grand_king-exact-printed")]])
+    _write_csv(out / "reproduction.csv", ["variant", "phi10_ours_deg", "speed_ours_kmh",
+                                          "phi10_thesis_program_deg", "speed_thesis_program_kmh"],
+               [["grand_king", 24.0, 31.5, 24.1, 31.4], ["evil", 21.6, 30.0, 20.0, 29.9]])
+    lib.write_json(out / "reproduction.meta.json", {
+        "N0_thesis_program_N": 432.0, "calibration": {"speed_check": {"roll_deg": 15,
+                                                                      "radius_m": 30}}})
     _write_csv(out / "validation.csv", ["case", "thesis", "ours", "unit", "difference"], [
         ["phi10 Grand King", 24.4, 24.0, "deg", -0.4],
         ["phi10 Motorcycle 1", 26, 26.4, "deg", 0.4],

@@ -29,6 +29,12 @@ VARIANT_FIGURE_FILES = [
     f"results/figures/{f}" for v in FIGURE_VARIANTS for f in _rp.variant_figures(v).values()
 ]
 STUDY_FIGURE_FILES = [f"results/figures/{f['file']}" for f in STUDY_FIGURES]
+# The diagnostic table of the thesis's own program (workflow/rules/diagnostics.smk), if enabled.
+REPORT_EXTRA_TABLES = (
+    ["results/tables/reproduction.csv", "results/tables/reproduction.meta.json"]
+    if (config.get("reproduction") or {}).get("enabled", False)
+    else []
+)
 
 
 rule plot_variant:
@@ -101,7 +107,7 @@ rule report:
     input:
         manifest="results/manifest.json",
         validation="results/tables/validation.csv",
-        tables=list(STUDY_TABLES.values()),
+        tables=list(STUDY_TABLES.values()) + REPORT_EXTRA_TABLES,
         regions=variant_outputs(VARIANTS, ["regions"]),
         figures=VARIANT_FIGURE_FILES + STUDY_FIGURE_FILES,
         config=REPORT_CONFIG,

@@ -321,6 +321,16 @@ class Context:
                 groups.setdefault(r["note"], []).append(r)
         explanations = [{"note": note, "todo": "TODO" in note, "rows": rs}
                         for note, rs in groups.items()]
+        repro = []
+        for r in self.table("reproduction"):
+            a, b = num(r.get("phi10_ours_deg")), num(r.get("phi10_thesis_program_deg"))
+            repro.append({"label": self.label(r["variant"]), "phi10": f1(a, 2),
+                          "phi10_prog": f1(b, 2),
+                          "dphi10": f1(b - a if a is not None and b is not None else None, 2),
+                          "speed": f1(r.get("speed_ours_kmh"), 2),
+                          "speed_prog": f1(r.get("speed_thesis_program_kmh"), 2)})
+        meta_path = self.results / "tables" / "reproduction.meta.json"
+        meta = rd.read_json(meta_path) if meta_path.exists() else {}
         limits = self.table("limits")
         counts = {s: sum(1 for r in rows if r["status"] == s)
                   for s in ("ok", "over", "agree", "disagree", "missing")}
@@ -330,7 +340,9 @@ class Context:
             counts[f"{unit}_n"] = sum(1 for r in rows if r["unit"] == unit
                                       and r["status"] in ("agree", "disagree"))
         return {"rows": rows, "counts": counts, "n_flag": sum(r["flag"] for r in rows),
-                "explanations": explanations,
+                "explanations": explanations, "repro": repro,
+                "repro_n0": f1(meta.get("N0_thesis_program_N"), 1),
+                "repro_check": (meta.get("calibration") or {}).get("speed_check") or {},
                 "options": options, "limits": limits,
                 "limit_cols": list(limits[0].keys()) if limits else []}
 
