@@ -63,17 +63,22 @@ def _grid(name, low=None, high=None, low_open=False):
                 f"{name} {text!r}: expected start <= stop and a step > 0 (an empty or inverted "
                 "grid)")
         count = int(math.floor((stop - start) / step + 1e-9)) + 1
+        if count > MAX_GRID:
+            raise argparse.ArgumentTypeError(
+                f"{name} {text!r}: {count} values; expected at most {MAX_GRID} per axis")
         return start + step * np.arange(count)
     return parse
 
 
+MAX_GRID = 10_000
 ROLL = dict(low=-89.999, high=90.0)
 RADIUS = dict(low=0.0, low_open=True)
 
 
 def build_parser():
     parser = _Parser(prog="python -m solver",
-                     description="Steady-cornering states of a two-wheeled vehicle.")
+                     description="Steady-cornering states of a two-wheeled vehicle (a right "
+                                 "turn). Give negative values with '=', e.g. --roll=-5.")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     common = _Parser(add_help=False)
     common.add_argument("vehicle", help="id under config/vehicles/ or a path to a YAML file")
@@ -100,6 +105,9 @@ def _state(args, vehicle):
     if given not in pairs:
         raise InputError("state: give exactly one of --roll with --radius, --roll with --steer, "
                          f"or --speed with --radius (got {', '.join(sorted(given)) or 'none'})")
+    if args.steer == 0:
+        raise InputError("state: --steer 0: a straight run has no turn radius; expected a "
+                         "non-zero steer angle")
     states = solve(vehicle, roll_deg=args.roll, radius_m=args.radius, steer_deg=args.steer,
                    speed_kmh=args.speed, bank_deg=args.bank, geometry=args.geometry,
                    equations=args.equations)
@@ -177,7 +185,8 @@ def main(argv=None):
     try:
         args = build_parser().parse_args(argv)
         vehicle = load_vehicle(args.vehicle)
-        (_state if args.command == "state" else _map)(args, vehicle)
+        with np.errstate(all="ignore"):     # invalid states are reported, not warned about
+            (_state if args.command == "state" else _map)(args, vehicle)
     except InputError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

@@ -41,6 +41,8 @@ class Geometry:
     steer_axis: np.ndarray     # u_zf (2.58): along the steering axis, downward
     rolling_radius_r: np.ndarray
     rolling_radius_f: np.ndarray
+    contact_error: np.ndarray  # height of the front contact above the road (m): 0 unless the
+    #                            exact pitch solve failed
 
 
 def central_tensors(vehicle, geom):
@@ -91,9 +93,13 @@ def contact_offset(phi, delta, v):
 
 
 def front_com_upright(v):
-    """G_f upright from Q, e_f and l_z (SPEC decision): (forward, height) of the front mass."""
+    """G_f upright from Q, e_f and l_z (SPEC decision): (forward, height) of the front mass.
+
+    Q is taken on the steering axis at the height h_q: e_f is a distance from the axis, and
+    some tables' b_q lie off the axis that p, a_n and the caster define (see axis_offset_of_q).
+    """
     eps = np.radians(v["epsilon_deg"])
-    x = v["b_q"] + v["l_z"] * np.sin(eps) + v["e_f"] * np.cos(eps)
+    x = steering_axis_x(v, v["h_q"]) + v["l_z"] * np.sin(eps) + v["e_f"] * np.cos(eps)
     h = v["h_q"] - v["l_z"] * np.cos(eps) + v["e_f"] * np.sin(eps)
     return x, h
 
@@ -102,6 +108,11 @@ def steering_axis_x(v, height):
     """Where the steering axis is, at a height, ahead of the rear contact (a_n = normal trail)."""
     eps = np.radians(v["epsilon_deg"])
     return v["p"] + v["a_n"] / np.cos(eps) - height * np.tan(eps)
+
+
+def axis_offset_of_q(v):
+    """How far the tabled b_q lies ahead of the steering axis at the height h_q (m)."""
+    return v["b_q"] - steering_axis_x(v, v["h_q"])
 
 
 def _front_orientation(rear_rotation, caster, delta):
@@ -117,7 +128,8 @@ def thesis_geometry(vehicle, phi, delta) -> Geometry:
     beta = front_camber(phi, delta, eps)
     Rr = rot_x(phi)
     P_f = np.stack([dX, dY, np.zeros_like(dX)], axis=-1)
-    Q = apply(Rr, np.array([v["b_q"], 0.0, -v["h_q"]]))                     # (3.21)
+    # (3.21), with Q on the steering axis so that tau is the moment about the axis itself
+    Q = apply(Rr, np.array([steering_axis_x(v, v["h_q"]), 0.0, -v["h_q"]]))
     G_r = apply(Rr, np.asarray(vehicle.rear.com))                            # (3.22)
     x_gf, h_f = front_com_upright(v)
     b_f = v["p"] - x_gf
@@ -133,6 +145,7 @@ def thesis_geometry(vehicle, phi, delta) -> Geometry:
         steer_axis=apply(Rf, np.array([0.0, 0.0, 1.0])),
         rolling_radius_r=v["rho_r"] + (v["r_r"] - v["rho_r"]) * np.cos(phi),
         rolling_radius_f=v["rho_f"] + (v["r_f"] - v["rho_f"]) * np.cos(beta),
+        contact_error=np.zeros_like(phi),
     )
 
 
@@ -205,6 +218,7 @@ def exact_geometry(vehicle, phi, delta) -> Geometry:
         steer_axis=apply(Rf, np.array([0.0, 0.0, 1.0])),
         rolling_radius_r=v["rho_r"] + (v["r_r"] - v["rho_r"]) * np.cos(phi),
         rolling_radius_f=v["rho_f"] + (v["r_f"] - v["rho_f"]) * np.cos(beta),
+        contact_error=np.abs(contact[..., 2]),
     )
 
 

@@ -109,7 +109,9 @@ class _Problem:
             else:
                 res = [kin, (F_f - Ff_mf) / -N_f, (F_r - Fr_mf) / -N_r]
             if self.mode == "speed_radius":
-                res.append((s - self.fixed["s_target"][idx]) * radius / G)
+                # relative (V as asked), down to a lateral acceleration of 1e-6 g
+                target = self.fixed["s_target"][idx]
+                res.append((s - target) / (target + 1e-6 * G / radius))
         state = dict(phi=phi, delta=delta, radius=radius, lam_f=lam_f, lam_r=lam_r, geom=geom,
                      pl=pl, A=A, b=b, y=y, N_f=N_f, N_r=N_r, F_f=F_f, F_r=F_r, S_r=S_r, S_f=S_f,
                      s=s, camber_f=camber_f, arg_f=arg_f, arg_r=arg_r, D_f=D_f, D_r=D_r)

@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .equilibrium import steering_torque_parts
+from .equilibrium import G, steering_torque_parts
 from .solve import TOLERANCE, TORQUE_PARTS, Options, solve_states
 
 SCALAR_FIELDS = (
@@ -16,7 +16,8 @@ SCALAR_FIELDS = (
     "N_f", "N_r", "F_f", "F_r", "S_f", "S_r", "valid", "invalid_reason", "converged",
     "residual", "iterations", "region",
 )
-REASONS = ("no_solution", "wheel_lift", "tyre_saturated", "slip_front", "slip_rear")
+REASONS = ("no_solution", "left_turn", "wheel_lift", "tyre_saturated", "slip_front",
+           "slip_rear")
 
 
 def steering_ratio(Delta, lam_f, lam_r):
@@ -27,7 +28,7 @@ def steering_ratio(Delta, lam_f, lam_r):
 
 def scaled_balance_residual(vehicle, A, b, y):
     """Largest residual of (3.27)-(3.33): forces over m g, moments over m g p."""
-    weight = (vehicle.rear.mass + vehicle.params["m_f"]) * 9.81
+    weight = (vehicle.rear.mass + vehicle.params["m_f"]) * G
     r = np.einsum("...ij,...j->...i", A, y) - b
     scale = np.array([1, 1, 1, 1 / vehicle.params["p"], 1 / vehicle.params["p"],
                       1 / vehicle.params["p"]]) / weight
@@ -101,8 +102,11 @@ def _report(vehicle, st, problem, options, tol):
     parts = steering_torque_parts(vehicle, geom, pl, forces, s, st["lam_f"], problem.tf,
                                   flip_tyre_moment=options.equations == "appendix")
     torque = sum(parts[p] for p in TORQUE_PARTS)
-    residual = np.maximum(np.max(np.abs(st["residual_vector"]), axis=-1),
-                          scaled_balance_residual(vehicle, st["A"], st["b"], st["y"]))
+    residual = np.maximum.reduce([
+        np.max(np.abs(st["residual_vector"]), axis=-1),
+        scaled_balance_residual(vehicle, st["A"], st["b"], st["y"]),
+        geom.contact_error / vehicle.params["p"],
+    ])
     converged = st["converged"] & np.isfinite(residual) & (residual <= tol) & (s >= 0)
     speed = yaw_n * st["radius"]
     reason = np.full(s.shape, "", dtype=object)
@@ -111,6 +115,8 @@ def _report(vehicle, st, problem, options, tol):
         ("slip_front", np.abs(st["lam_f"]) > problem.tf["lambda_max"]),
         ("tyre_saturated", _saturated(st, problem)),
         ("wheel_lift", ~((st["N_f"] < 0) & (st["N_r"] < 0))),
+        # a negative radius is the mirror image, a left turn: the model describes right turns
+        ("left_turn", ~(st["radius"] > 0)),
         ("no_solution", ~converged),
     )
     for name, flag in checks:        # later checks take precedence

@@ -13,6 +13,7 @@ import yaml
 
 from .bodies import Body, make_body, physical_problems, tensor_from_products
 from .errors import InputError
+from .geometry import axis_offset_of_q
 
 SCHEMA_PATH = Path(__file__).with_name("schemas") / "vehicle.schema.yaml"
 RIDER_KEYS = ("m_b", "I_xb", "I_yb", "I_zb", "b_b", "h_b", "l_b")
@@ -79,7 +80,12 @@ class Vehicle:
         return replace(self, params={**self.params, **changes})
 
     def with_rear(self, rear: Body, rider: Body | None) -> Vehicle:
-        return replace(self, rear_override=rear, rider_override=rider, has_rider_override=True)
+        """The vehicle with an edited rear assembly; the rear keys follow the new body."""
+        J = rear.inertia_array
+        params = {**self.params, "m_r": rear.mass, "b_r": rear.com[0], "h_r": -rear.com[2],
+                  "I_xr": J[0, 0], "I_yr": J[1, 1], "I_zr": J[2, 2], "I_xzr": -J[0, 2]}
+        return replace(self, params=params, rear_override=rear, rider_override=rider,
+                       has_rider_override=True)
 
     def with_note(self, note: str) -> Vehicle:
         return replace(self, notes=(*self.notes, note))
@@ -159,7 +165,13 @@ def vehicle_from_mapping(data, source="<memory>") -> Vehicle:
         raise InputError(_schema_message(errors[0], source, schema))
     params = {**TYRE_DEFAULTS, **OTHER_DEFAULTS, **data}
     _check_consistency(params, source)
-    return Vehicle(params=params, source=source)
+    vehicle = Vehicle(params=params, source=source)
+    offset = axis_offset_of_q(params)
+    if abs(offset) > 1e-3:
+        vehicle = vehicle.with_note(
+            f"the tabled b_q = {params['b_q']} m lies {offset * 1e3:+.1f} mm off the steering axis "
+            "that p, a_n and the caster define; Q is taken on the axis at the height h_q")
+    return vehicle
 
 
 def _schema_message(error, source, schema):
