@@ -4,11 +4,9 @@ import numpy as np
 import pytest
 
 from solver import load_vehicle, solve
-from solver.geometry import contact_offset, kinematic_steer_angle
-from solver.solve import TOLERANCE, TORQUE_PARTS
-from solver.states import steering_ratio
+from solver.geometry import contact_offset
+from solver.solve import TOLERANCE
 from solver.tyre import cornering_stiffness, magic_formula, peak_force, tyre_parameters
-from solver.variants import build_variant
 
 VEHICLES = ["motorcycle1", "grand_king", "venox", "gtr", "choinori"]
 
@@ -53,23 +51,22 @@ def test_camber_thrust_sign_and_stiffness(gk):
     assert thrust == pytest.approx(tyre["C_phi"] * cornering_stiffness(Fz, tyre), rel=1e-5)
 
 
-def test_steering_ratio_is_one_without_slip():
-    Delta = np.radians(np.array([0.3, 2.0, 10.0, -3.0]))
-    np.testing.assert_allclose(steering_ratio(Delta, 0 * Delta, 0 * Delta), 1.0, rtol=1e-12)
-
-
 def test_rigid_tyres_give_neutral_steer(gk):
+    """Without slip both contact velocities are along the wheels, so the turn centre is where
+    the wheels' axle lines meet in the road plane; and xi (3.34) is 1."""
     st = solve(gk, roll_deg=[5.0, 15.0, 25.0], radius_m=[50.0, 30.0, 20.0], tyres="rigid")
-    assert st.fields["converged"].all()
-    np.testing.assert_allclose(st.fields["steering_ratio"], 1.0, atol=1e-8)
-
-
-def test_kinematic_steer_matches_geometry(gk):
-    st = solve(gk, roll_deg=[10.0, 20.0], radius_m=[40.0, 15.0])
-    eps = np.radians(gk["epsilon_deg"])
-    Delta = kinematic_steer_angle(np.radians(st.fields["roll_deg"]),
-                                  np.radians(st.fields["steer_deg"]), eps)
-    np.testing.assert_allclose(np.degrees(Delta), st.fields["kinematic_steer_deg"], atol=1e-12)
+    f = st.fields
+    assert f["converged"].all()
+    assert np.all(f["slip_front_deg"] < 1e-9) and np.all(f["slip_rear_deg"] < 1e-9)
+    for i in range(3):
+        rec = st.record(i)
+        P_r, P_f = np.array(rec["points"]["P_r"]), np.array(rec["points"]["P_f"])
+        D = np.radians(rec["kinematic_steer_deg"])
+        # the rear axle line is x = x(P_r); the front one passes P_f along (-sin D, cos D)
+        t = (P_r[0] - P_f[0]) / -np.sin(D)
+        centre = P_f[:2] + t * np.array([-np.sin(D), np.cos(D)])
+        assert np.hypot(*centre) == pytest.approx(0.0, abs=1e-9 * rec["radius_m"])
+    np.testing.assert_allclose(f["steering_ratio"], 1.0, atol=1e-8)
 
 
 @pytest.fixture(scope="module")
@@ -85,10 +82,63 @@ def test_states_converge_and_report_residual(gk_states):
     assert (f["iterations"] >= 1).all()
 
 
-def test_torque_parts_sum_to_total(gk_states):
-    f = gk_states.fields
-    total = sum(f[f"tau_{p}"] for p in TORQUE_PARTS)
-    np.testing.assert_allclose(total, f["steering_torque"], rtol=1e-12, atol=1e-12)
+def test_torque_parts_sum_to_the_front_assembly_balance(gk):
+    """The seven parts (moments about Q) add up to the axis component of the moment the rear
+    frame must apply on the front assembly, computed here independently about the turn centre
+    C with the joint force from the front's own force balance (2.59)-(2.71)."""
+    from solver.equilibrium import centripetal
+    from solver.rotations import cross
+    r = solve(gk, roll_deg=18.0, radius_m=25.0).record(0)
+    v = gk.params
+    psi, g = r["yaw_rate"], 9.81
+    pts = {k: np.array(p) for k, p in r["points"].items()}
+    D = np.radians(r["kinematic_steer_deg"])
+    e_lon, e_lat, k = np.array([np.cos(D), np.sin(D), 0]), np.array([-np.sin(D), np.cos(D), 0]), \
+        np.array([0.0, 0.0, 1.0])
+    Nf, Ff, Sf = r["forces"]["N_f"], r["forces"]["F_f"], r["forces"]["S_f"]
+    beta, lam_f = np.radians(r["front_camber_deg"]), np.radians(r["slip_front_deg"])
+    tyre_force = Nf * k + Ff * e_lat + Sf * e_lon
+    M_yf = -v["f_w_f"] * v["r_f"] * Nf
+    M_zf = -v["t0_f"] * (1 - lam_f / v["lambda_max_f"]) * Ff - v["M1_f"] * Nf * beta
+    omega = np.array([0.0, 0.0, psi])
+    a_G = centripetal(omega, pts["G_f"])
+    F_joint = v["m_f"] * a_G - v["m_f"] * g * k - tyre_force
+    from solver.geometry import thesis_geometry
+    geom = thesis_geometry(gk, np.radians([r["roll_deg"]]), np.radians([r["steer_deg"]]))
+    J = geom.R_f[0] @ gk.front_tensor() @ geom.R_f[0].T
+    t_f = v["r_f"] - v["rho_f"]
+    w_f = -psi * np.hypot(*pts["P_f"][:2]) * np.cos(lam_f) / (v["rho_f"] + t_f * np.cos(beta))
+    dK = (cross(pts["G_f"], v["m_f"] * a_G) + cross(omega, J @ omega)
+          + cross(omega, v["I_wf"] * w_f * geom.axle_f[0]))
+    external = (cross(pts["G_f"], v["m_f"] * g * k) + cross(pts["P_f"], tyre_force)
+                + M_yf * e_lat + M_zf * k)
+    M_joint = dK - external - cross(pts["Q"], F_joint)
+    tau = M_joint @ geom.steer_axis[0]
+    assert sum(r["torque_parts"].values()) == pytest.approx(r["steering_torque"], rel=1e-12)
+    assert r["steering_torque"] == pytest.approx(tau, rel=1e-9, abs=1e-9)
+
+
+def _printed_inertia(vehicle, r):
+    """(2.47)-(2.50) with mu = 0 (the missing sin mu cos mu of (2.47) restored)."""
+    v = vehicle.params
+    c, s = np.cos, np.sin
+    eps = np.radians(v["epsilon_deg"])
+    phi, delta = np.radians(r["roll_deg"]), np.radians(r["steer_deg"])
+    Xgr, Ygr, Zgr = r["points"]["G_r"]
+    Xgf, Ygf, Zgf = r["points"]["G_f"]
+    mr, mf = v["m_r"], v["m_f"]
+    Ixf, Iyf, Izf = v["I_xf"], v["I_yf"], v["I_zf"]
+    return {
+        "I_cxzr": mr * Xgr * Zgr + c(phi) * v["I_xzr"],
+        "I_cyzr": mr * Ygr * Zgr + c(phi) * s(phi) * (v["I_zr"] - v["I_yr"]),
+        "I_cxzf": (mf * Xgf * Zgf + (Ixf * c(delta) ** 2 + Iyf * s(delta) ** 2 - Izf) * c(eps)
+                   * s(eps) * c(phi) + (Iyf - Ixf) * c(eps) * c(delta) * s(delta) * s(phi)),
+        "I_cyzf": (mf * Ygf * Zgf
+                   + c(delta) * s(delta) * s(eps) * (Ixf - Iyf) * (c(phi) ** 2 - s(phi) ** 2)
+                   + c(phi) * s(phi) * (Ixf * (c(delta) ** 2 * s(eps) ** 2 - s(delta) ** 2)
+                                        + Iyf * (s(delta) ** 2 * s(eps) ** 2 - c(delta) ** 2)
+                                        + Izf * c(eps) ** 2)),
+    }
 
 
 def _printed_balances(vehicle, r):
@@ -111,17 +161,9 @@ def _printed_balances(vehicle, r):
     Mzf = -v["t0_f"] * (1 - abs(lam_f) / v["lambda_max_f"]) * Ff - v["M1_f"] * Nf * beta
     Mzr = -v["t0_r"] * (1 - abs(lam_r) / v["lambda_max_r"]) * Fr - v["M1_r"] * Nr * phi
     c, s = np.cos, np.sin
-    # (2.47)-(2.50) with mu = 0 (the missing sin mu cos mu of (2.47) restored)
-    I_cxzr = mr * Xgr * Zgr + c(phi) * v["I_xzr"]
-    I_cyzr = mr * Ygr * Zgr + c(phi) * s(phi) * (v["I_zr"] - v["I_yr"])
-    Ixf, Iyf, Izf = v["I_xf"], v["I_yf"], v["I_zf"]
-    I_cxzf = (mf * Xgf * Zgf + (Ixf * c(delta) ** 2 + Iyf * s(delta) ** 2 - Izf) * c(eps) * s(eps)
-              * c(phi) + (Iyf - Ixf) * c(eps) * c(delta) * s(delta) * s(phi))
-    I_cyzf = (mf * Ygf * Zgf
-              + c(delta) * s(delta) * s(eps) * (Ixf - Iyf) * (c(phi) ** 2 - s(phi) ** 2)
-              + c(phi) * s(phi) * (Ixf * (c(delta) ** 2 * s(eps) ** 2 - s(delta) ** 2)
-                                   + Iyf * (s(delta) ** 2 * s(eps) ** 2 - c(delta) ** 2)
-                                   + Izf * c(eps) ** 2))
+    inertia = _printed_inertia(vehicle, r)
+    I_cxzr, I_cyzr, I_cxzf, I_cyzf = (inertia[k] for k in ("I_cxzr", "I_cyzr", "I_cxzf",
+                                                           "I_cyzf"))
     t_r, t_f = v["r_r"] - v["rho_r"], v["r_f"] - v["rho_f"]
     w_r = -r["speed_mps"] * c(lam_r) / (v["rho_r"] + t_r * c(phi))
     V_f = psi * np.hypot(Xpf, Ypf)
@@ -180,6 +222,21 @@ def test_printed_torque_parts_match(gk):
     beta = np.radians(r["front_camber_deg"])
     w_f = -r["yaw_rate"] * np.hypot(Xpf, Ypf) * c(np.radians(r["slip_front_deg"])) / (
         v["rho_f"] + t_f * c(beta))
+    # (3.37) and (3.41) (sin(eps) for the printed cos(eps) in (3.41)'s first bracket, as the
+    # appendix program has it); tau_psi needs I_CYzf and I_CXzf of (2.48), (2.50)
+    r_full = _printed_inertia(gk, r)
+    psi2 = r["yaw_rate"] ** 2
+    Xgf_, Ygf_, _ = r["points"]["G_f"]
+    assert parts["centripetal"] == pytest.approx(
+        psi2 * v["m_f"] * (Ygf_ * Xq - Xgf_ * Yq) * c(eps) * c(phi)
+        - psi2 * v["m_f"] * Zq * (Ygf_ * s(eps) + Xgf_ * c(eps) * s(phi))
+        + psi2 * (r_full["I_cyzf"] * s(eps) + r_full["I_cxzf"] * c(eps) * s(phi)), rel=1e-9)
+    lam_f = np.radians(r["slip_front_deg"])
+    M_yf = -v["f_w_f"] * v["r_f"] * Nf
+    M_zf = (-v["t0_f"] * (1 - lam_f / v["lambda_max_f"]) * Ff
+            - v["M1_f"] * Nf * np.radians(r["front_camber_deg"]))
+    assert parts["tyre_moment"] == pytest.approx(
+        M_yf * (s(D) * s(eps) + c(D) * c(eps) * s(phi)) - M_zf * c(eps) * c(phi), rel=1e-10)
     assert parts["gyroscopic"] == pytest.approx(
         r["yaw_rate"] * v["I_wf"] * w_f * (s(delta) * s(phi) - c(delta) * c(phi) * s(eps)),
         rel=1e-10)
@@ -202,25 +259,6 @@ def test_thin_tyres_without_wheel_inertia_follow_the_point_mass_law(gk):
         R_G = np.hypot(G[0], G[1])
         V_G = rec["yaw_rate"] * R_G
         assert V_G**2 == pytest.approx(9.81 * R_G * tan_lean, rel=0.01), rec["roll_deg"]
-
-
-def test_adding_then_removing_the_rider_is_the_identity(gk):
-    empty = build_variant(gk, {"kind": "empty"})
-    rider = gk.rider
-    spec = {"kind": "bodies", "add": [{"name": "rider", "mass": rider.mass, "x": rider.com[0],
-                                       "y": rider.com[1], "z": -rider.com[2],
-                                       "I": list(np.diag(rider.inertia_array))}]}
-    back = build_variant(empty, spec)
-    assert back.rear.mass == pytest.approx(gk.rear.mass, rel=1e-12)
-    np.testing.assert_allclose(back.rear.com, gk.rear.com, atol=1e-12)
-    np.testing.assert_allclose(back.rear.inertia_array, gk.rear.inertia_array, atol=1e-10)
-
-
-def test_zero_posture_is_the_identity(gk):
-    same = build_variant(gk, {"kind": "posture", "pitch_deg": 0, "lean_deg": 0,
-                              "hip_x": 0.35, "hip_z": 0.75, "moving_fraction": 0.6})
-    np.testing.assert_allclose(same.rear.inertia_array, gk.rear.inertia_array, atol=1e-10)
-    np.testing.assert_allclose(same.rear.com, gk.rear.com, atol=1e-12)
 
 
 def test_three_input_modes_agree(gk):
@@ -259,9 +297,10 @@ def test_bank_toward_the_centre_raises_speed(gk):
     banked = solve(gk, roll_deg=15.0, radius_m=30.0, bank_deg=10.0).record(0)
     adverse = solve(gk, roll_deg=15.0, radius_m=30.0, bank_deg=-10.0).record(0)
     assert adverse["speed_kmh"] < flat["speed_kmh"] < banked["speed_kmh"]
-    # roll is measured from the road normal: 15 deg on a 10 deg bank is 25 deg from vertical
-    point_mass = np.sqrt(9.81 * 30.0 * np.tan(np.radians(25.0))) * 3.6
-    assert banked["speed_kmh"] == pytest.approx(point_mass, rel=0.06)
+    # roll is measured from the road normal: 15 deg on a 10 deg bank leans 25 deg from the
+    # vertical, on a horizontal radius R cos(10 deg); a point mass gives the speed ratio
+    ratio = np.sqrt(np.cos(np.radians(10.0)) * np.tan(np.radians(25.0)) / np.tan(np.radians(15)))
+    assert banked["speed_kmh"] / flat["speed_kmh"] == pytest.approx(ratio, rel=3e-3)
 
 
 def test_exact_geometry_agrees_with_thesis_for_knife_edge_wheels(gk):

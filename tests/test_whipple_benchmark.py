@@ -29,6 +29,15 @@ def test_vehicle_file_is_table_1(bike):
             assert bike[key] == pytest.approx(float(value), rel=1e-12, abs=1e-15), key
 
 
+def test_exact_geometry_is_exact_at_finite_lean(bike):
+    """At a finite lean the exact construction keeps both knife-edge wheels on the ground with
+    the frame pitched (the thesis's mu = 0 cannot); the no-slip turn still needs no drive."""
+    r = solve(bike, roll_deg=30.0, steer_deg=8.0, geometry="exact", tyres="rigid",
+              phi10_deg=90.0).record(0)
+    assert r["converged"] and abs(r["pitch_deg"]) > 1e-3
+    assert abs(r["S_r"]) <= 1e-8 * 94 * 9.81
+
+
 @pytest.mark.parametrize("geometry", ["exact", "thesis"])
 @pytest.mark.parametrize("speed", [2.0, 3.0, 4.5, 6.0, 8.0, 10.0])
 def test_small_lean_steady_turn_matches_linear_benchmark(bike, geometry, speed):
@@ -37,8 +46,9 @@ def test_small_lean_steady_turn_matches_linear_benchmark(bike, geometry, speed):
     r = solve(bike, roll_deg=np.degrees(roll), steer_deg=np.degrees(steer), geometry=geometry,
               tyres="rigid", phi10_deg=90.0).record(0)
     assert r["converged"]
-    assert r["speed_mps"] == pytest.approx(speed, rel=1e-3)
+    # the residual differences are the O(roll^2) terms the linear model leaves out
+    assert r["speed_mps"] == pytest.approx(speed, rel=3e-5)
     scale = abs(linear_steady_turn(speed, roll)[1]) + abs(linear_steady_turn(3.0, roll)[1])
-    assert abs(r["steering_torque"] - torque) <= 2e-3 * scale
+    assert abs(r["steering_torque"] - torque) <= 5e-4 * scale
     # a free-rolling Whipple bicycle needs no drive force in a steady turn
     assert abs(r["S_r"]) <= 1e-8 * 94 * 9.81

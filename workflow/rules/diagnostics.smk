@@ -11,7 +11,7 @@ rule reproduction_table:
         table="results/tables/reproduction.csv",
         meta="results/tables/reproduction.meta.json",
     params:
-        reproduction=lookup(dpath="reproduction", within=config),
+        reproduction=lookup(dpath="reproduction", within=config, default={}),
     conda:
         ENV
     log:
