@@ -9,9 +9,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from whipple import linear_steady_turn, whipple_vehicle_mapping
 
 from solver import load_vehicle, solve
+from solver.whipple import linear_steady_turn, whipple_vehicle_mapping
 
 FILE = Path(__file__).with_name("data") / "whipple_benchmark.yaml"
 

@@ -8,8 +8,8 @@ Table 2 values) for the linearised equations M q'' + v C1 q' + (g K0 + v^2 K2) q
 
 import numpy as np
 
-from solver.bodies import Body, combine
-from solver.rotations import rot_y
+from .bodies import Body, combine
+from .rotations import rot_y
 
 W, C, LAM, G = 1.02, 0.08, np.pi / 10, 9.81
 R_R, M_R, I_RXX, I_RYY = 0.3, 2.0, 0.0603, 0.12
