@@ -6,10 +6,10 @@
 # together under it. The report prints the text as it is (escaped). Text containing "TODO" is
 # shown highlighted: it is a hypothesis, not yet checked.
 default: >-
-  TODO (lead): not explained yet. Candidate causes to check one by one: the unstated nominal
-  load N0 (calibrated on one case only, so every other value is a prediction); the thesis's own
-  three fixed passes against our converged solution; the appendix program's departures from the
-  printed equations (tyre-moment sign, front camber, rear D0 typo); our reading of the tables.
+  Not explained case by case. Known causes that act everywhere: the unstated nominal load N0
+  (calibrated on one case only, so every other value is a prediction); the thesis's three fixed
+  passes against our converged solution; the appendix program's departures from the printed
+  equations (tyre-moment sign, front camber, rear D0 typo), shown separately in this chapter.
 cases: {}
 missing_patterns:
   "*: signs of *": >-
@@ -26,23 +26,26 @@ missing_patterns:
     below for why ours does not.
 patterns:
   "*: signs of *": >-
-    TODO (lead): the signs of δ / τ / ξ in a region or on a line differ from the thesis's where
-    our torque has the other sign: with the default options τ stays negative up to the δ0 line
-    (see the τ0 item below), so on δ0 and in the regions next to it our τ < 0 where the thesis
-    has τ > 0. To be confirmed row by row against the appendix-equations variant.
+    The signs of δ / τ / ξ in a region or on a line differ from the thesis's where our torque
+    has the other sign: with the default options τ stays negative up to the δ0 line (see the τ0
+    item), so on δ0 and in the regions next to it our τ < 0 where the thesis has τ > 0. With the
+    appendix program's tyre-moment sign the thesis's sequence I, τ0, II, δ0, III returns (model
+    options section), so the sign rows follow the τ0 question, not a separate cause.
   "*: tau0 line": >-
-    TODO (lead): with the default options our τ0 line lies at large radius and high speed,
-    where the thesis's lies at low speed (see the region-table items); the two are not the same
-    line, so the direction it moves cannot be compared like for like.
+    With the default options our τ0 line lies at large radius and high speed, where the
+    thesis's lies at 27-60 km/h (Table 4-4); the two are not the same line, so the direction it
+    moves cannot be compared like for like. Where the low-speed τ0 line exists (appendix sign:
+    15-16 km/h for Grand King; exact geometry: 21-23 km/h) it is the one the thesis means.
   "Table 4-[46] *, tau0: *": >-
     With the default options (thesis geometry, printed equations) the steering torque stays
     negative below the δ0 line, so the thesis's low-speed τ0 line and region II are missing and
-    region I reaches up to δ0. Each of the two other model options brings them back (see the
-    region tables of the model-options section): the appendix program's sign of the tyre-moment
-    part (SPEC §7), and the exact geometry. The net torque there is a small difference of large
-    parts (Chapter 9: normal-force and lateral-force parts nearly cancel), so both the small-angle
-    placements of the thesis geometry and the tyre-moment sign can flip it. TODO (lead): decide
-    which of the two the thesis's own figures reflect.
+    region I reaches up to δ0. Either other model option brings them back: the appendix program's
+    sign of the tyre-moment part τ_M (SPEC §7; τ0 at 15 km/h for Grand King, 23-25 km/h for
+    Motorcycle 1) or the exact geometry (22 / 38-40 km/h). The thesis's figures come from its
+    appendix program, so they reflect the appendix sign; its τ0 speeds (27-60 km/h) lie between
+    the two. The net torque is a small difference of large parts (Chapter 9: the normal-force and
+    lateral-force parts nearly cancel), so a few millimetres of placement or the sign of a 1-2 N m
+    part decides whether τ0 exists at all; we report all three variants rather than pick one.
   "Table 4-[46] *, II: *": >-
     Region II needs τ > 0 with δ > 0; with the default options the torque stays negative below
     the δ0 line, so region II is empty. It appears with either other model option (see the τ0
@@ -53,43 +56,59 @@ patterns:
     differ. The low-speed corner (V min, roll min) depends on the grid: our grid starts at
     φ = 0, the thesis's tables at 0.1°.
   "Table 4-[46] *, III: *": >-
-    TODO (lead): region III (counter-steer, τ > 0) needs both δ < 0 and τ > 0; with the default
-    options τ > 0 only appears near φ10 at large radius, so region III is smaller or absent
-    (the rest of δ < 0 is I''); the δ0 line also lies lower than in the thesis (next item).
+    Region III (counter-steer, τ > 0) needs both δ < 0 and τ > 0; with the default options
+    τ > 0 only appears near φ10 at large radius, so region III is small or absent and the rest of
+    δ < 0 is I''. With the appendix sign or the exact geometry region III fills δ < 0 as in the
+    thesis. Its lower speed bound is the δ0 line, which lies lower than the thesis's (next item).
   "Table 4-[46] *, delta0: *": >-
-    TODO (lead): our δ0 = ξ∞ line lies at a lower speed than the thesis's (compare the rows
-    below). δ0 is where the rear slip outgrows the front slip enough to cancel the
-    kinematic steer; its speed is set by the front/rear slip balance, i.e. by N0 (calibrated on
-    φ10 only), the camber stiffnesses and the front camber β (the appendix feeds φ to the front
-    tyre). Not yet checked which one moves it.
+    Our δ0 = ξ∞ line lies at about 41-44 km/h against the thesis's 58-85 (Grand King) and
+    72-85 km/h (Motorcycle 1). δ = 0 where the rear slip exceeds the front slip by about p / R;
+    since the slips grow with the lateral acceleration V²/R, the δ0 speed is V = sqrt(p g / k),
+    independent of R (the line is horizontal in both works), with k the growth of λ_r - λ_f per g.
+    Our k is about 0.09 rad/g; the thesis's line implies about 0.03 rad/g, a front/rear slip
+    balance three times less oversteering. None of the appendix departures we can reproduce moves
+    it (the thesis's-own-program table: 40-48 km/h); the cause is most likely in what the thesis
+    does not print: its tyre sub-programs (MF, IC) and the nominal load(s) N0. Not explained.
   "Table 5-9 *, I': roll *": >-
     Roll convention: the thesis's I' range starts at negative roll (−10°), which only makes
     sense with roll measured from the vertical; following SPEC §3.5 we measure roll from the road
     normal, so our roll ranges on a banked road are offset by the bank angle.
   "Table 5-9 *": >-
-    TODO (lead): the banked-road regions inherit the torque question of the flat road (τ0, II,
-    III, I'') and the roll convention (roll from the road normal here, apparently from the
-    vertical in the thesis), and ξ1 / I' depend on the front/rear slip balance (N0). Not yet
-    separated case by case.
+    The banked-road regions inherit the flat road's τ0 question (τ0, II, III, I''; see the
+    Table 4-4/4-6 items) and its low δ0 line; on top, our roll is measured from the road normal
+    (SPEC §3.5), the thesis's apparently from the vertical, which offsets the roll ranges by the
+    bank angle.
   "*: torque": >-
-    TODO (lead): the torque direction is the sign of the mean change over all shared valid
-    states, where the small negative torques of region I dominate; a change of m_f or of the
-    rear mass moves the gravity and centripetal parts in opposite directions, so the sign of
-    the net change depends on where it is averaged. To be checked at the thesis's operating
-    points.
+    The torque direction is the sign of the mean change over all shared valid states, where
+    the small negative torques of region I dominate. A heavier front (m_f) raises the gravity part
+    (disaligning) and the centripetal part (aligning) together and the net sign of the change then
+    depends on where it is averaged; the thesis judged at its chart's contour levels. For the EV
+    and hybrids it also depends on our assumed engine, footboard and trunk positions (config).
   "*: steering ratio": >-
-    TODO (lead): the ratio direction is the mean change of 1/ξ over all shared valid states;
-    the high-speed counter-steer states (ξ < 0) weigh as much as the over-steer ones, while the
-    thesis judged from its charts. To be checked region by region.
+    The ratio direction is the mean change of 1/ξ over all shared valid states: the high-speed
+    counter-steer states (ξ < 0) weigh as much as the over-steer ones, while the thesis read it
+    off its charts. Since our δ0 line lies lower than the thesis's (Table 4-4/4-6 δ0 item), the
+    counter-steer part of the map is larger here and can reverse the mean.
   "*: xi-infinity line": >-
-    TODO (lead): the ξ∞ (δ0) line moves with the front/rear slip balance; see the δ0 item above.
-    The line is nearly horizontal here, so a small shift changes its direction verdict.
+    The ξ∞ (δ0) line is horizontal at V = sqrt(p g / k) (δ0 item above): it moves up when the
+    wheelbase grows or the oversteer gradient k falls. Parameters that change k only slightly
+    (r_r, r_f) move it by a fraction of a km/h, so the verdict can flip on the smallest
+    difference of slip balance between our tyre data and the thesis's.
   "phi10 rider lean *": >-
-    TODO (lead): φ10 with the upper body leaned sideways depends on the assumed hip pivot and
-    moving fraction (Table 2.1); the thesis gives neither. Leaning in should lower the CoM's
-    lateral offset the tyres must carry; our φ10 moves the other way from the thesis's.
+    The appendix program models a sideways lean as an extra roll of the whole rear frame's
+    centre of mass with a larger height, psi2 = psi + pps2 and hr = sqrt(hr² + yr²): both lean
+    directions raise hr, consistent with the thesis lowering φ10 both ways (18.7 / 21.3). We turn
+    the rider's upper body rigidly about the hip (pivot and moving fraction are stated
+    assumptions); leaning into the turn then lowers φ10 (23.1) and leaning out raises it (25.7),
+    and the speed at R = 30 m, 15° moves as the thesis's does (Fig 5-15). The thesis-program
+    variant cannot reproduce the lean cases, since its lateral-offset model is not ours.
   "phi10 *": >-
-    TODO (lead): φ10 is the largest roll at R = 10 m before a tyre passes its slip limit; with
-    N0 calibrated on Grand King only, every other φ10 is a prediction. Candidate causes of the
-    gap: the other machines' load split and tyre size against the shared Table 2-1
-    coefficients, and for the EV/hybrids our assumed engine, footboard and trunk data.
+    φ10 is the largest roll at R = 10 m before a tyre passes its slip limit; here the rear slip
+    limit (4.3°) binds in every case. N0 is calibrated on Grand King only, so every other φ10 is
+    a prediction. The appendix program inverts the rear Magic Formula with the front tyre's D0
+    (`Dyr/D0f`), which inflates the rear slip by about N_r/N_f: φ10 then falls with any rearward
+    load shift. The thesis's-own-program table (this chapter) re-runs every variant that way, with
+    N0 recalibrated on the same case: it reproduces GTR 17.8 (thesis 19.4; ours 23.4), wheelbase
+    x1.2 / x0.8 19.6 / 32.1 (thesis 21 / 29.2; ours 24.0 / 25.0), rider forward / back 26.6 /
+    22.1 (thesis 26.2 / 22.6; ours 24.6 / 24.2) and the order EV > hybrid A > hybrid B. So most
+    φ10 differences are the thesis's typo, not the physics; our values are the ones without it.
