@@ -82,16 +82,19 @@ def front_inertial_moment(pl, geom, m_f, I_wf, J_front):
     return body, spin
 
 
+def wheel_moment_coefficients(slip, camber, tyre):
+    """Tyre moments (2.25)-(2.29) per unit load and force: M_y = a N, M_z = b F + c N."""
+    return (-tyre["f_w"] * tyre["radius"],           # M_y = -f_w R N
+            -pneumatic_trail(slip, tyre),            # -t_p F
+            -tyre["M1"] * camber)                    # -M_Tz = -M1 gamma, M1 per unit N
+
+
 def tyre_moment_coefficients(geom, phi, lam_f, lam_r, tf, tr):
-    """Coefficients of the tyre moments (2.25)-(2.29) per unit N and F."""
-    return {
-        "My_f": -tf["f_w"] * tf["radius"],               # M_yf = My_f N_f
-        "Mz_f_F": -pneumatic_trail(lam_f, tf),           # M_zf = Mz_f_F F_f + Mz_f_N N_f
-        "Mz_f_N": -tf["M1"] * geom.beta,
-        "My_r": -tr["f_w"] * tr["radius"],
-        "Mz_r_F": -pneumatic_trail(lam_r, tr),
-        "Mz_r_N": -tr["M1"] * phi,
-    }
+    """The coefficients of both wheels, front camber beta, rear camber phi."""
+    my_f, mzF_f, mzN_f = wheel_moment_coefficients(lam_f, geom.beta, tf)
+    my_r, mzF_r, mzN_r = wheel_moment_coefficients(lam_r, phi, tr)
+    return {"My_f": my_f, "Mz_f_F": mzF_f, "Mz_f_N": mzN_f,
+            "My_r": my_r, "Mz_r_F": mzF_r, "Mz_r_N": mzN_r}
 
 
 def balance_system(vehicle, geom, pl, phi, lam_f, lam_r, tf, tr):
@@ -175,12 +178,13 @@ def steering_torque_parts(vehicle, geom, pl, forces, s, lam_f, tf, flip_tyre_mom
     S_f = v["mu_f"] * N_f
     arm_G = pl.r_Gf - pl.r_Q
     arm_P = pl.r_Pf - pl.r_Q
-    M_yf = -tf["f_w"] * tf["radius"] * N_f                                      # (2.25)
-    M_zf = -pneumatic_trail(lam_f, tf) * F_f - tf["M1"] * geom.beta * N_f       # (2.27)
+    a, b, c = wheel_moment_coefficients(lam_f, geom.beta, tf)
+    M_yf, M_zf = a * N_f, b * F_f + c * N_f
     s_ = s[..., None]
-    inertial = (cross(arm_G, m_f * s_ * centripetal(pl.omega, pl.r_Gf))
-                + s_ * body_rate_of_momentum(pl.omega, geom.R_f, vehicle.front_tensor()))
-    spin = s_ * cross(pl.omega, v["I_wf"] * pl.spin_f[..., None] * geom.axle_f)
+    # about Q instead of C: take away r_Q x (m_f a_Gf) from the front's dK/dt
+    body, spin = front_inertial_moment(pl, geom, m_f, v["I_wf"], vehicle.front_tensor())
+    inertial = s_ * (body - cross(pl.r_Q, m_f * centripetal(pl.omega, pl.r_Gf)))
+    spin = s_ * spin
     tyre_moment = -dot(u, M_yf[..., None] * pl.e_lat + M_zf[..., None] * Z)
     parts = {
         "gravity": -dot(u, cross(arm_G, m_f * pl.gravity)),                 # (3.36)
