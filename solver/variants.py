@@ -93,8 +93,9 @@ def rider_posture(vehicle, pitch_deg=0.0, lean_deg=0.0, hip_x=None, hip_z=None,
         raise InputError(f"posture moving_fraction {moving_fraction!r}: expected 0 < f <= 1")
     upper = Body(rider.mass * moving_fraction, rider.com,
                  tuple(map(tuple, rider.inertia_array * moving_fraction)), "upper body")
-    pivot = np.array([rider.com[0] if hip_x is None else hip_x, rider.com[1],
-                      -(0.5 * -rider.com[2] if hip_z is None else hip_z)])
+    rider_height = -rider.com[2]
+    hip_height = 0.5 * rider_height if hip_z is None else hip_z   # default: half way up
+    pivot = np.array([rider.com[0] if hip_x is None else hip_x, rider.com[1], -hip_height])
     # forward pitch turns the torso about +Y by a negative angle (nose down); lean into the
     # turn rolls it about +X toward +Y
     turn = rot_x(np.radians(lean_deg)) @ rot_y(-np.radians(pitch_deg))
