@@ -116,7 +116,7 @@ def axis_offset_of_q(v):
 
 
 def _front_orientation(rear_rotation, caster, delta):
-    return rear_rotation @ rot_y(np.full_like(delta, caster)) @ rot_z(delta)
+    return (rear_rotation @ rot_y(np.float64(caster))) @ rot_z(delta)
 
 
 def thesis_geometry(vehicle, phi, delta) -> Geometry:
@@ -129,8 +129,8 @@ def thesis_geometry(vehicle, phi, delta) -> Geometry:
     Rr = rot_x(phi)
     P_f = np.stack([dX, dY, np.zeros_like(dX)], axis=-1)
     # (3.21), with Q on the steering axis so that tau is the moment about the axis itself
-    Q = apply(Rr, np.array([steering_axis_x(v, v["h_q"]), 0.0, -v["h_q"]]))
-    G_r = apply(Rr, np.asarray(vehicle.rear.com))                            # (3.22)
+    Q = Rr @ np.array([steering_axis_x(v, v["h_q"]), 0.0, -v["h_q"]])
+    G_r = Rr @ np.asarray(vehicle.rear.com)                                   # (3.22)
     x_gf, h_f = front_com_upright(v)
     b_f = v["p"] - x_gf
     G_f = P_f + np.stack([-b_f * np.cos(Delta) - h_f * np.sin(Delta) * np.sin(beta),   # (3.25)
@@ -141,8 +141,8 @@ def thesis_geometry(vehicle, phi, delta) -> Geometry:
         dX=dX, dY=dY, Delta=Delta, beta=beta, pitch=np.zeros_like(phi), P_f=P_f, Q=Q,
         G_r=G_r, G_f=G_f,
         R_r=Rr, R_f=Rf,
-        axle_r=apply(Rr, np.array([0.0, 1.0, 0.0])), axle_f=apply(Rf, np.array([0.0, 1.0, 0.0])),
-        steer_axis=apply(Rf, np.array([0.0, 0.0, 1.0])),
+        # the frames' y axes are the spin axes, the front z axis is the steering axis
+        axle_r=Rr[..., :, 1], axle_f=Rf[..., :, 1], steer_axis=Rf[..., :, 2],
         rolling_radius_r=v["rho_r"] + (v["r_r"] - v["rho_r"]) * np.cos(phi),
         rolling_radius_f=v["rho_f"] + (v["r_f"] - v["rho_f"]) * np.cos(beta),
         contact_error=np.zeros_like(phi),
