@@ -42,8 +42,9 @@ patterns:
     region I reaches up to δ0. Either other model option brings them back: the appendix program's
     sign of the tyre-moment part τ_M (SPEC §7; τ0 at 15 km/h for Grand King, 23-25 km/h for
     Motorcycle 1) or the exact geometry (22 / 38-40 km/h). The thesis's figures come from its
-    appendix program, so they reflect the appendix sign; its τ0 speeds (27-60 km/h) lie between
-    the two. The net torque is a small difference of large parts (Chapter 9: the normal-force and
+    appendix program, and the appendix sign lands where the thesis's τ0 line is for Grand King
+    (Table 4-6: 17-25 km/h; ours with that sign 15-16 km/h); for Motorcycle 1 (Table 4-4:
+    27-60 km/h) it gives 22-25 km/h and the exact geometry 38-40 km/h. The net torque is a small difference of large parts (Chapter 9: the normal-force and
     lateral-force parts nearly cancel), so a few millimetres of placement or the sign of a 1-2 N m
     part decides whether τ0 exists at all; we report all three variants rather than pick one.
   "Table 4-[46] *, II: *": >-
