@@ -128,4 +128,5 @@ reproduction:
   enabled: true
   calibration_vehicle: grand_king
   calibration_phi10_deg: 24.4     # thesis section 4-2
+  vehicles: [motorcycle1, grand_king, gtr]   # the machines the thesis publishes phi10 for
   speed_check: {roll_deg: 15, radius_m: 30}

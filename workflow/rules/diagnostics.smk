@@ -1,10 +1,24 @@
 # Diagnostics of the thesis itself: its own program's choices re-run on every flat-road variant.
 
 
+def _reproduction_scope():
+    """Flat-road variants of the vehicles the thesis publishes phi10 for (config)."""
+    block = config.get("reproduction") or {}
+    vehicles = set(block.get("vehicles", []))
+    keep = {}
+    for vid, rec in sorted(VARIANTS.items()):
+        if (rec["vehicle"] in vehicles and rec["bank_deg"] == 0
+                and (rec["geometry"], rec["equations"]) == (GEOMETRY, EQUATIONS)):
+            keep[vid] = {k: rec[k] for k in ("id", "vehicle", "spec", "vehicle_file")}
+    return keep
+
+
+REPRODUCTION = _reproduction_scope()
+
+
 rule reproduction_table:
     input:
-        manifest="results/manifest.json",
-        vehicles=sorted(VEHICLE_FILES.values()),
+        vehicles=sorted({rec["vehicle_file"] for rec in REPRODUCTION.values()}),
         solver=SOLVER_SOURCES,
         lib=MAPLIB,
     output:
@@ -12,6 +26,7 @@ rule reproduction_table:
         meta="results/tables/reproduction.meta.json",
     params:
         reproduction=lookup(dpath="reproduction", within=config, default={}),
+        variants=REPRODUCTION,
     conda:
         ENV
     log:

@@ -216,6 +216,7 @@ properties:
       enabled: {type: boolean, default: true}
       calibration_vehicle: {$ref: "#/definitions/vehicle_id"}
       calibration_phi10_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90, description: "a roll angle in (0, 90) deg"}
+      vehicles: {type: array, items: {$ref: "#/definitions/vehicle_id"}, default: [], description: "vehicle ids"}
       speed_check:
         type: object
         additionalProperties: false

@@ -1,11 +1,11 @@
 """results/tables/reproduction.csv: can the thesis's own numbers be reproduced?
 
-For every flat-road variant, phi10 and the Fig 5-15 speed (R = 30 m, roll = 15 deg) with our
-model (the run's options) beside the same with the appendix program's choices, including its
-rear Magic-Formula inversion with the front tyre's D0 (`Dyr/D0f`, SPEC section 7). N0 is
-recalibrated for that variant on the same single published case (Grand King phi10 = 24.4 deg),
-so every other number is a prediction of "the thesis's program". A diagnostic of the thesis,
-never used for our studies.
+For every flat-road variant of the vehicles the thesis gives phi10 for (config), phi10 and the
+Fig 5-15 speed (R = 30 m, roll = 15 deg) with our model (the run's options) beside the same with
+the appendix program's choices, including its rear Magic-Formula inversion with the front
+tyre's D0 (`Dyr/D0f`, SPEC section 7). N0 is recalibrated on the same single published case
+(Grand King phi10 = 24.4 deg), so every other number is a prediction of "the thesis's
+program". A diagnostic of the thesis, never used for our studies.
 """
 
 import csv
@@ -23,21 +23,20 @@ from solver.variants import build_variant  # noqa: E402
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 cfg = sm.params.reproduction
-manifest = json.loads(Path(sm.input.manifest).read_text(encoding="utf-8"))
-files = {Path(p).stem: p for p in sm.input.vehicles}
+variants = sm.params.variants          # only the vehicles the thesis publishes phi10 for
 THESIS = {"equations": "appendix", "rear_d0_typo": True}
 
-base = load_vehicle(files[cfg["calibration_vehicle"]])
+calibration = next(v for v in variants.values() if v["vehicle"] == cfg["calibration_vehicle"])
+base = load_vehicle(calibration["vehicle_file"])
 n0 = calibrate_nominal_load(base, cfg["calibration_phi10_deg"], **THESIS)
 roll, radius = cfg["speed_check"]["roll_deg"], cfg["speed_check"]["radius_m"]
 
 rows = []
-for item in sorted(manifest, key=lambda v: v["id"]):
-    if item["bank_deg"] != 0 or item["geometry"] != "thesis" or item["equations"] != "printed":
-        continue
-    ours = build_variant(load_vehicle(files[item["vehicle"]]), item["spec"])
-    theirs = build_variant(load_vehicle(files[item["vehicle"]]).with_params(N0_f=n0, N0_r=n0),
-                           item["spec"])
+for vid in sorted(variants):
+    item = variants[vid]
+    vehicle = load_vehicle(item["vehicle_file"])
+    ours = build_variant(vehicle, item["spec"])
+    theirs = build_variant(vehicle.with_params(N0_f=n0, N0_r=n0), item["spec"])
     values = []
     for vehicle, options in ((ours, {}), (theirs, THESIS)):
         f10 = phi10(vehicle, **options)
