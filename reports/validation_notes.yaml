@@ -6,7 +6,7 @@
 # together under it. The report prints the text as it is (escaped). Text containing "TODO" is
 # shown highlighted: it is a hypothesis, not yet checked.
 default: >-
-  Not explained case by case. Known causes that act everywhere: the unstated nominal load N0
+  TODO: not explained case by case. Known causes that act everywhere: the unstated nominal load N0
   (calibrated on one case only, so every other value is a prediction); the thesis's three fixed
   passes against our converged solution; the appendix program's departures from the printed
   equations (tyre-moment sign, front camber, rear D0 typo), shown separately in this chapter.
@@ -109,7 +109,8 @@ patterns:
     a prediction. The appendix program inverts the rear Magic Formula with the front tyre's D0
     (`Dyr/D0f`), which inflates the rear slip by about N_r/N_f: φ10 then falls with any rearward
     load shift. The thesis's-own-program table (this chapter) re-runs every variant that way, with
-    N0 recalibrated on the same case: it reproduces GTR 17.8 (thesis 19.4; ours 23.4), wheelbase
-    x1.2 / x0.8 19.6 / 32.1 (thesis 21 / 29.2; ours 24.0 / 25.0), rider forward / back 26.6 /
-    22.1 (thesis 26.2 / 22.6; ours 24.6 / 24.2) and the order EV > hybrid A > hybrid B. So most
-    φ10 differences are the thesis's typo, not the physics; our values are the ones without it.
+    N0 recalibrated on the same case. It moves the values toward the thesis's: GTR 18.0 (thesis
+    19.4; ours 23.4), wheelbase x1.2 / x0.8 19.6 / 32.1 (thesis 21 / 29.2; ours 24.0 / 25.0),
+    rider forward / back 26.6 / 22.1 (thesis 26.2 / 22.6; ours 24.6 / 24.2); the EV and hybrids
+    fall to about 15-16 (thesis 18-20; ours about 23). So the typo accounts for most of the φ10
+    gaps, not the physics; our values are the ones without it.

@@ -162,6 +162,28 @@ def findings(d: dict) -> list[str]:
                    f"{c['direction_n']} effect directions {c['direction_agree']} agree{signs}; "
                    f"{c['missing']} published values have no counterpart here (a line or region "
                    "that does not occur). Each mismatch is explained in the validation chapter.")
+    out += diagnostics_findings(d["validation"])
+    return out
+
+
+def diagnostics_findings(v: dict) -> list[str]:
+    """The two diagnostics of the validation chapter: the thesis's own program, the limits."""
+    out = []
+    moved = sorted((r for r in v["repro"] if r["dphi10"] not in ("", "–", None)),
+                   key=lambda r: -abs(float(r["dphi10"])))[:3]
+    if moved:
+        parts = "; ".join(f"{r['label']} {r['phi10_prog']}° (ours {r['phi10']}°)" for r in moved)
+        out.append("Re-run with the thesis's own program (the appendix's choices including its "
+                   f"rear-tyre D0 typo, N0 recalibrated to {v['repro_n0']} N on the same case), "
+                   f"φ10 moves most for: {parts}. The validation chapter sets every such value "
+                   "beside the published one: the typo explains most of the φ10 gaps.")
+    whipple = [r for r in v["limits"] if r.get("limit", "").startswith("Whipple")]
+    if whipple:
+        worst = max(abs(float(r["difference"])) for r in whipple
+                    if r["quantity"].startswith("steer torque"))
+        out.append(f"Exact limit: the Whipple benchmark bicycle (no slip, knife-edge wheels) "
+                   f"matches the linearised benchmark's steady turns to {worst:.1e} N m of steer "
+                   f"torque over {len(whipple) // 2} cases.")
     return out
 
 
