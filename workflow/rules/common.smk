@@ -462,3 +462,36 @@ def validation_region_variants():
     if "camber" in STUDIES:
         out["camber:bank"] = STUDIES["camber"]["bank"]
     return out
+
+
+# --------------------------------------------------------------------------- diagnostics
+def _reproduction_scope():
+    """Flat-road variants of the vehicles the thesis publishes phi10 for (config)."""
+    block = config.get("reproduction") or {}
+    vehicles = set(block.get("vehicles", []))
+    if block.get("enabled", True) and block and block["calibration_vehicle"] not in vehicles:
+        fail(CONFIG_FILE, "reproduction.calibration_vehicle", block["calibration_vehicle"],
+             f"one of reproduction.vehicles ({', '.join(sorted(vehicles)) or 'none'})")
+    missing = sorted(vehicles - set(VEHICLE_FILES))
+    if block.get("enabled", True) and missing:
+        fail(CONFIG_FILE, "reproduction.vehicles", missing[0],
+             f"a vehicle file in {VEHICLES_DIR}/ (one of: {', '.join(sorted(VEHICLE_FILES))})")
+    keep = {}
+    for vid, rec in sorted(VARIANTS.items()):
+        if (rec["vehicle"] in vehicles and rec["bank_deg"] == 0
+                and (rec["geometry"], rec["equations"]) == (GEOMETRY, EQUATIONS)):
+            keep[vid] = {k: rec[k] for k in ("id", "vehicle", "spec", "vehicle_file")}
+    return keep
+
+
+REPRODUCTION = _reproduction_scope()
+
+
+# The exact limits of the validation chapter: the cases and the vehicle whose tyres are thinned.
+LIMITS = {
+    "whipple_roll_deg": 0.2,
+    "whipple_speeds_mps": [2.0, 3.0, 4.5, 6.0, 8.0, 10.0],
+    "thin_radius_m": 50.0,
+    "thin_roll_deg": [5.0, 10.0, 15.0, 20.0, 25.0],
+}
+LIMITS_VEHICLE = VEHICLE_FILES.get("grand_king", sorted(VEHICLE_FILES.values())[0])
