@@ -22,8 +22,5 @@ rule all:
     input:
         "results/manifest.json",
         "results/tables/validation.csv",
-        branch(
-            lookup(dpath="reproduction/enabled", within=config, default=False),
-            then="results/tables/reproduction.csv",
-        ),
+        branch(REPRODUCTION_ACTIVE, then="results/tables/reproduction.csv"),
         "reports/report.html",

@@ -102,11 +102,6 @@ CASES = {
             "vehicles_dir: config/test/vehicles\nreproduction: {calibration_vehicle: gtr, "
             "calibration_phi10_deg: 24.4, vehicles: [grand_king]}\n"),
         [TINY, "reproduction.calibration_vehicle", '"gtr"', "reproduction.vehicles"]),
-    "reproduction unknown vehicle": (
-        cfg("vehicles_dir: config/test/vehicles\n",
-            "vehicles_dir: config/test/vehicles\nreproduction: {calibration_vehicle: nobike, "
-            "calibration_phi10_deg: 24.4, vehicles: [nobike]}\n"),
-        [TINY, "reproduction.vehicles", '"nobike"', "one of: grand_king, gtr"]),
     "duplicate name": (copy_vehicle("gtr2.yaml"),
                        ["config/test/vehicles/gtr2.yaml", "name", "Yamaha GTR FI 125"]),
     "unsafe file id": (copy_vehicle("bad id.yaml", ("name: Yamaha", "name: Other")),

@@ -472,10 +472,6 @@ def _reproduction_scope():
     if block.get("enabled", True) and block and block["calibration_vehicle"] not in vehicles:
         fail(CONFIG_FILE, "reproduction.calibration_vehicle", block["calibration_vehicle"],
              f"one of reproduction.vehicles ({', '.join(sorted(vehicles)) or 'none'})")
-    missing = sorted(vehicles - set(VEHICLE_FILES))
-    if block.get("enabled", True) and missing:
-        fail(CONFIG_FILE, "reproduction.vehicles", missing[0],
-             f"a vehicle file in {VEHICLES_DIR}/ (one of: {', '.join(sorted(VEHICLE_FILES))})")
     keep = {}
     for vid, rec in sorted(VARIANTS.items()):
         if (rec["vehicle"] in vehicles and rec["bank_deg"] == 0
@@ -485,6 +481,12 @@ def _reproduction_scope():
 
 
 REPRODUCTION = _reproduction_scope()
+# Only with the calibration machine among this run's vehicles (the jobs see the main config
+# extended by a test config, so a listed vehicle may be absent: it is then left out).
+REPRODUCTION_ACTIVE = bool(config.get("reproduction", {}).get("enabled", True)) and any(
+    rec["vehicle"] == config.get("reproduction", {}).get("calibration_vehicle")
+    for rec in REPRODUCTION.values()
+)
 
 
 # The exact limits of the validation chapter: the cases and the vehicle whose tyres are thinned.

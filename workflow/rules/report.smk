@@ -32,7 +32,7 @@ STUDY_FIGURE_FILES = [f"results/figures/{f['file']}" for f in STUDY_FIGURES]
 # The diagnostic table of the thesis's own program (workflow/rules/diagnostics.smk), if enabled.
 REPORT_EXTRA_TABLES = ["results/tables/limits.csv"] + (
     ["results/tables/reproduction.csv", "results/tables/reproduction.meta.json"]
-    if (config.get("reproduction") or {}).get("enabled", False)
+    if REPRODUCTION_ACTIVE
     else []
 )
 
