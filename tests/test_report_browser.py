@@ -77,3 +77,4 @@ def test_built_report_in_chromium():
     if not built.exists() or "Steady cornering of motorcycles" not in built.read_text("utf-8"):
         pytest.skip("reports/report.html not built (make report)")
     assert_report_ok(check_in_browser(built, REPO / "results" / "report-screenshot.png"))
+

@@ -70,3 +70,15 @@ def test_snakemake_report_works(reported, tmp_path):
     proc = snakemake(reported, "--report", str(out), targets=REPORT)
     assert proc.returncode == 0, proc.stdout + proc.stderr
     assert out.stat().st_size > 0
+
+
+def test_workflow_report_in_chromium(reported):
+    """The report the real report rules render, in headless Chromium: so CI checks a
+    pipeline-made report in a browser even where `make report` has not been run."""
+    from pathlib import Path
+
+    from test_report_browser import CHROMIUM, assert_report_ok, check_in_browser
+    if not Path(CHROMIUM).exists():
+        pytest.skip("Debian's chromium is not installed (.ci/run installs it)")
+    shot = Path(__file__).resolve().parents[1] / "results" / "report-screenshot-tiny.png"
+    assert_report_ok(check_in_browser(reported / "reports/report.html", shot))
