@@ -63,10 +63,10 @@ properties:
   C_r: {type: number, exclusiveMinimum: 1, exclusiveMaximum: 2, description: "Magic Formula shape factor C, rear, 1 < C < 2"}
   N0_f: {$ref: "#/$defs/positive", description: "nominal load of the front tyre (N), > 0"}
   N0_r: {$ref: "#/$defs/positive", description: "nominal load of the rear tyre (N), > 0"}
-  C_phi_f: {$ref: "#/$defs/nonnegative", description: "front camber stiffness / cornering stiffness, >= 0"}
-  C_phi_r: {$ref: "#/$defs/nonnegative", description: "rear camber stiffness / cornering stiffness, >= 0"}
-  C_lambda_scale_f: {$ref: "#/$defs/positive", description: "factor on the front cornering stiffness, > 0"}
-  C_lambda_scale_r: {$ref: "#/$defs/positive", description: "factor on the rear cornering stiffness, > 0"}
+  C_phi_f: {$ref: "#/$defs/nonnegative", description: "front camber stiffness / tabled cornering stiffness, >= 0"}
+  C_phi_r: {$ref: "#/$defs/nonnegative", description: "rear camber stiffness / tabled cornering stiffness, >= 0"}
+  C_lambda_scale_f: {$ref: "#/$defs/positive", description: "factor on the front cornering stiffness (camber stiffness kept), > 0"}
+  C_lambda_scale_r: {$ref: "#/$defs/positive", description: "factor on the rear cornering stiffness (camber stiffness kept), > 0"}
   t0_f: {$ref: "#/$defs/nonnegative", description: "front pneumatic trail at zero slip (m), >= 0"}
   t0_r: {$ref: "#/$defs/nonnegative", description: "rear pneumatic trail at zero slip (m), >= 0"}
   M1_f: {$ref: "#/$defs/nonnegative", description: "front twisting-torque coefficient M1/N (m/rad), >= 0"}
