@@ -19,6 +19,7 @@ import numpy as np
 
 from .errors import InputError
 from .geometry import GEOMETRIES
+from .grids import grid_count, grid_values
 from .solve import EQUATIONS
 from .states import SCALAR_FIELDS, solve
 from .vehicle import load_vehicle
@@ -62,11 +63,11 @@ def _grid(name, low=None, high=None, low_open=False):
             raise argparse.ArgumentTypeError(
                 f"{name} {text!r}: expected start <= stop and a step > 0 (an empty or inverted "
                 "grid)")
-        count = int(math.floor((stop - start) / step + 1e-9)) + 1
+        count = grid_count(*parts)
         if count > MAX_GRID:
             raise argparse.ArgumentTypeError(
                 f"{name} {text!r}: {count} values; expected at most {MAX_GRID} per axis")
-        return start + step * np.arange(count)
+        return np.array(grid_values(*parts))
     return parse
 
 

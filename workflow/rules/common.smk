@@ -18,6 +18,8 @@ ROOT = Path(workflow.basedir)
 if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))  # the solver/ next to this Snakefile is the one tracked below
 
+from solver.grids import grid_count, grid_values  # noqa: E402 (needs the path above)
+
 # The file a bad key came from: the last --configfile if given, else the Snakefile's default.
 _CONFIG_FILES = list(workflow.overwrite_configfiles or []) or list(workflow.configfiles)
 CONFIG_FILE = str(_CONFIG_FILES[-1]) if _CONFIG_FILES else "config/config.yaml"
@@ -107,10 +109,9 @@ def parse_grid(text, key, low=None, low_open=False, high=None, high_open=False, 
             fail(CONFIG_FILE, key, text, f"{what} {'>' if low_open else '>='} {low}")
         if high is not None and (end > high or (high_open and end == high)):
             fail(CONFIG_FILE, key, text, f"{what} {'<' if high_open else '<='} {high}")
-    n = int((stop - start) / step) + 1
-    if n > 100000:
+    if grid_count(start, stop, step) > 100000:
         fail(CONFIG_FILE, key, text, "a grid of at most 100000 points")
-    return [float(start + i * step) for i in range(n)]
+    return grid_values(start, stop, step)
 
 
 # --------------------------------------------------------------------------- config and grids
