@@ -5,6 +5,7 @@ import pytest
 
 from solver import load_vehicle, solve
 from solver.geometry import contact_offset
+from solver.limits import point_mass_law
 from solver.solve import TOLERANCE
 from solver.tyre import cornering_stiffness, magic_formula, peak_force, tyre_parameters
 
@@ -248,17 +249,9 @@ def test_thin_tyres_without_wheel_inertia_follow_the_point_mass_law(gk):
     thin = gk.with_params(rho_f=gk["r_f"], rho_r=gk["r_r"], I_wf=0.0, I_wr=0.0)
     roll = np.array([5.0, 10.0, 15.0, 20.0, 25.0])
     st = solve(thin, roll_deg=roll, radius_m=np.full(roll.size, 50.0))
-    m_r, m_f = thin.rear.mass, thin["m_f"]
     for i in range(roll.size):
-        rec = st.record(i)
-        pts = {k: np.array(v) for k, v in rec["points"].items()}
-        G = (m_r * pts["G_r"] + m_f * pts["G_f"]) / (m_r + m_f)
-        line = (pts["P_f"] - pts["P_r"])[:2]
-        normal = np.array([-line[1], line[0]]) / np.hypot(*line)      # toward the centre
-        tan_lean = normal @ (G - pts["P_r"])[:2] / -G[2]
-        R_G = np.hypot(G[0], G[1])
-        V_G = rec["yaw_rate"] * R_G
-        assert V_G**2 == pytest.approx(9.81 * R_G * tan_lean, rel=0.01), rec["roll_deg"]
+        lhs, rhs = point_mass_law(thin, st.record(i))
+        assert lhs == pytest.approx(rhs, rel=0.01), roll[i]
 
 
 def test_three_input_modes_agree(gk):

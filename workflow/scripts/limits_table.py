@@ -15,6 +15,7 @@ lib.use_workdir_solver()
 import numpy as np  # noqa: E402
 
 from solver import load_vehicle, solve, vehicle_from_mapping  # noqa: E402
+from solver.limits import point_mass_law  # noqa: E402
 from solver.whipple import linear_steady_turn, whipple_vehicle_mapping  # noqa: E402
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
@@ -37,16 +38,9 @@ for geometry in ("exact", "thesis"):
 
 base = load_vehicle(sm.input.vehicle)
 thin = base.with_params(rho_f=base["r_f"], rho_r=base["r_r"], I_wf=0.0, I_wr=0.0)
-m_r, m_f = thin.rear.mass, thin["m_f"]
 for phi in cfg["thin_roll_deg"]:
     rec = solve(thin, roll_deg=phi, radius_m=cfg["thin_radius_m"]).record(0)
-    pts = {k: np.array(v) for k, v in rec["points"].items()}
-    G = (m_r * pts["G_r"] + m_f * pts["G_f"]) / (m_r + m_f)
-    line = (pts["P_f"] - pts["P_r"])[:2]
-    normal = np.array([-line[1], line[0]]) / np.hypot(*line)
-    tan_lean = normal @ (G - pts["P_r"])[:2] / -G[2]
-    R_G = np.hypot(G[0], G[1])
-    lhs, rhs = (rec["yaw_rate"] * R_G) ** 2, 9.81 * R_G * tan_lean
+    lhs, rhs = point_mass_law(thin, rec)
     rows.append([f"thin tyres, no wheel inertia ({base.name})",
                  f"R = {cfg['thin_radius_m']:g} m, roll {phi:g} deg",
                  "V_G^2 against g R_G tan(phi_G) (m^2/s^2)", f"{lhs:.6g}", f"{rhs:.6g}",
