@@ -25,7 +25,6 @@ G = 9.81
 Z = np.array([0.0, 0.0, 1.0])
 Y = np.array([0.0, 1.0, 0.0])
 X = np.array([1.0, 0.0, 0.0])
-UNKNOWNS = ("N_f", "N_r", "F_f", "F_r", "S_r", "s")
 
 
 @dataclass

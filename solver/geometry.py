@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .rotations import apply, congruence, rot_x, rot_y, rot_z
+from .rotations import apply, rot_x, rot_y, rot_z
 
 GEOMETRIES = ("thesis", "exact")
 
@@ -43,12 +43,6 @@ class Geometry:
     rolling_radius_f: np.ndarray
     contact_error: np.ndarray  # height of the front contact above the road (m): 0 unless the
     #                            exact pitch solve failed
-
-
-def central_tensors(vehicle, geom):
-    """Rear and front central inertia tensors in road axes, R J R^T (2.47)-(2.50)."""
-    return (congruence(geom.R_r, vehicle.rear.inertia_array),
-            congruence(geom.R_f, vehicle.front_tensor()))
 
 
 def lever_l1(r_f, caster, a_n):

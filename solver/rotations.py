@@ -41,11 +41,6 @@ def apply(matrix, vector):
     return (matrix @ np.asarray(vector)[..., None])[..., 0]
 
 
-def congruence(matrix, tensor):
-    """Express a body tensor in the frame the rotation maps into: R J R^T."""
-    return matrix @ tensor @ np.swapaxes(matrix, -1, -2)
-
-
 def cross(a, b):
     """Cross product of (..., 3) arrays (np.cross is slow for many short vectors)."""
     a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
