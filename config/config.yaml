@@ -10,7 +10,7 @@ maps:
   radius_m: "5:300:5"
   chart_speed_kmh: [0, 120]     # speed axis of the charts (the thesis plots km/h)
   # Model options every study runs with (SPEC section 5); the `options` study adds the others.
-  geometry: thesis
+  geometry: exact
   equations: printed
 
 # Radii (m) at which a line's speed is read to decide whether it "moves up" or "down",
@@ -118,7 +118,7 @@ options:
   enabled: true
   vehicles: [grand_king]
   runs:
-    - {geometry: exact, equations: printed}
+    - {geometry: thesis, equations: printed}
     - {geometry: thesis, equations: appendix}
 
 # Diagnostic for the validation chapter (SPEC section 7): every flat-road variant re-run with the

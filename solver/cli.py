@@ -20,7 +20,7 @@ import numpy as np
 from .errors import InputError
 from .geometry import GEOMETRIES
 from .grids import grid_count, grid_values
-from .solve import EQUATIONS
+from .solve import EQUATIONS, Options
 from .states import SCALAR_FIELDS, solve
 from .vehicle import load_vehicle
 
@@ -85,7 +85,7 @@ def build_parser():
     common.add_argument("vehicle", help="id under config/vehicles/ or a path to a YAML file")
     common.add_argument("--bank", type=_number("--bank", -45, 45, high_open=False), default=0.0,
                         help="road bank angle (deg, + toward the centre)")
-    common.add_argument("--geometry", choices=GEOMETRIES, default="thesis")
+    common.add_argument("--geometry", choices=GEOMETRIES, default=Options.geometry)
     common.add_argument("--equations", choices=EQUATIONS, default="printed")
     state = sub.add_parser("state", parents=[common], help="one state as JSON")
     state.add_argument("--roll", type=_number("--roll", **ROLL), help="roll angle (deg)")

@@ -31,7 +31,7 @@ class Options:
     """Model options of one solve (SPEC section 5) and the road bank angle."""
 
     bank: float = 0.0          # rad, positive = banked toward the turn centre
-    geometry: str = "thesis"
+    geometry: str = "exact"        # validated on the Whipple benchmark (issue 8)
     equations: str = "printed"
     tyres: str = "magic_formula"   # or "rigid": no slip, lateral forces are constraint forces
     rear_d0_typo: bool = False     # diagnostic only: the appendix's `Dyr/D0f` (SPEC section 7)

@@ -76,8 +76,8 @@ class States:
 
 
 def solve(vehicle, *, roll_deg=None, radius_m=None, steer_deg=None, speed_kmh=None,
-          bank_deg=0.0, geometry="thesis", equations="printed", tyres="magic_formula",
-          tol=TOLERANCE, phi10_deg=None, rear_d0_typo=False) -> States:
+          bank_deg=0.0, geometry=Options.geometry, equations="printed",
+          tyres="magic_formula", tol=TOLERANCE, phi10_deg=None, rear_d0_typo=False) -> States:
     """Solve steady turns for arrays of inputs (one of three input pairs)."""
     options = Options(np.radians(bank_deg), geometry, equations, tyres, rear_d0_typo)
     shape, st, problem = solve_states(vehicle, roll_deg=roll_deg, radius_m=radius_m,
@@ -154,9 +154,9 @@ def _saturated(st, problem):
     return flags[0] | flags[1]
 
 
-def phi10(vehicle, *, radius_m=10.0, bank_deg=0.0, geometry="thesis", equations="printed",
-          tyres="magic_formula", tol=TOLERANCE, max_roll_deg=60.0, resolution_deg=1e-3,
-          rear_d0_typo=False):
+def phi10(vehicle, *, radius_m=10.0, bank_deg=0.0, geometry=Options.geometry,
+          equations="printed", tyres="magic_formula", tol=TOLERANCE, max_roll_deg=60.0,
+          resolution_deg=1e-3, rear_d0_typo=False):
     """The largest valid roll at R_c = 10 m (deg): the phi10 line of the characteristic chart."""
     kwargs = dict(bank_deg=bank_deg, geometry=geometry, equations=equations, tyres=tyres,
                   tol=tol, phi10_deg=np.inf, rear_d0_typo=rear_d0_typo)

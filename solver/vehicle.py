@@ -20,14 +20,15 @@ RIDER_KEYS = ("m_b", "I_xb", "I_yb", "I_zb", "b_b", "h_b", "l_b")
 VEHICLE_ID = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_.-]*$")
 
 # Thesis Table 2-1 and chapter 2; N0, mu_f and f_w are not stated by the thesis (SPEC section 2):
-# N0 is calibrated once on Grand King's phi10 (see docs and the report), mu_f and f_w are
-# typical motorcycle-tyre rolling-resistance values.
+# N0 is calibrated once on Grand King's phi10 by the rule of solver.calibration (rounded to
+# 0.1 N; tests/test_solver_options.py recomputes it), mu_f and f_w are typical motorcycle-tyre
+# rolling-resistance values.
 TYRE_DEFAULTS = {
     "d1_f": 14.0, "d1_r": 13.0, "d2_f": 9.0, "d2_r": 4.0,
     "d4_f": 1.2, "d4_r": 1.2, "d5_f": 0.15, "d5_r": 0.4,
     "d6_f": 0.1, "d6_r": 0.1, "d7_f": 0.15, "d7_r": 0.15,
     "C_f": 1.6, "C_r": 1.6,
-    "N0_f": 164.2, "N0_r": 164.2,   # calibrated: Grand King phi10 = 24.4 deg (thesis 4-2)
+    "N0_f": 120.5, "N0_r": 120.5,   # solver.calibration.default_nominal_load(), rounded
     "C_phi_f": 0.043, "C_phi_r": 0.04,
     "C_lambda_scale_f": 1.0, "C_lambda_scale_r": 1.0,
     "t0_f": 0.010, "t0_r": 0.009,

@@ -65,7 +65,7 @@ accept_triangle_violation: true
 def _variants() -> list[dict]:
     rows = []
 
-    def add(vid, study, vehicle, label, spec, bank=0.0, scale=1.0, geometry="thesis"):
+    def add(vid, study, vehicle, label, spec, bank=0.0, scale=1.0, geometry="exact"):
         rows.append({"id": vid, "study": study, "studies": [study], "vehicle": vehicle,
                      "label": label, "spec": spec, "bank_deg": bank, "geometry": geometry,
                      "equations": "printed", "_scale": scale})
@@ -96,9 +96,9 @@ def _variants() -> list[dict]:
         {"kind": "base"}, bank=10.0, scale=1.1)
     add("grand_king-bank-5", "camber", "grand_king", "Kymco Grand King 125, road bank -5 deg",
         {"kind": "base"}, bank=-5.0, scale=0.95)
-    add("grand_king-exact-printed", "options", "grand_king",
-        "Kymco Grand King 125, geometry exact, equations printed", {"kind": "base"},
-        scale=1.02, geometry="exact")
+    add("grand_king-thesis-printed", "options", "grand_king",
+        "Kymco Grand King 125, geometry thesis, equations printed", {"kind": "base"},
+        scale=1.02, geometry="thesis")
     return rows
 
 
@@ -252,8 +252,8 @@ def _tables(lib, out: Path, manifest, data) -> None:
                                ("grand_king-bank10", 10.0))])
     _write_csv(out / "options.csv", ["variant", "base", "vehicle", "geometry", "equations",
                                      *effect_cols],
-               [["grand_king-exact-printed", "grand_king", "grand_king", "exact", "printed",
-                 *eff("grand_king", "grand_king-exact-printed")]])
+               [["grand_king-thesis-printed", "grand_king", "grand_king", "thesis", "printed",
+                 *eff("grand_king", "grand_king-thesis-printed")]])
     _write_csv(out / "reproduction.csv", ["variant", "phi10_ours_deg", "speed_ours_kmh",
                                           "phi10_thesis_program_deg", "speed_thesis_program_kmh"],
                [["grand_king", 24.0, 31.5, 24.1, 31.4], ["evil", 21.6, 30.0, 20.0, 29.9]])

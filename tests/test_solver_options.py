@@ -4,7 +4,10 @@ import numpy as np
 import pytest
 
 from solver import load_vehicle, phi10, solve
+from solver.calibration import BRENT_XTOL_N, N0_ROUNDING_N, default_nominal_load, rounded
 from solver.geometry import _exact_front, exact_geometry, exact_pitch
+from solver.solve import Options
+from solver.vehicle import TYRE_DEFAULTS
 
 
 @pytest.fixture(scope="module")
@@ -15,6 +18,16 @@ def gk():
 def test_default_nominal_load_is_the_grand_king_calibration(gk):
     # N0 is the one parameter fixed on a published number (thesis 4-2: phi10 = 24.4 deg)
     assert phi10(gk) == pytest.approx(24.4, abs=0.02)
+
+
+def test_stored_nominal_load_is_the_calibration_rule_under_the_default_options():
+    # the rule recomputed under the solver's default options (exact geometry, printed
+    # equations); the stored default is its value rounded to 0.1 N, so it may differ by half a
+    # rounding step plus Brent's tolerance on the root
+    assert (Options().geometry, Options().equations) == ("exact", "printed")
+    n0 = default_nominal_load()
+    assert TYRE_DEFAULTS["N0_f"] == TYRE_DEFAULTS["N0_r"] == rounded(n0)
+    assert abs(TYRE_DEFAULTS["N0_f"] - n0) <= N0_ROUNDING_N / 2 + BRENT_XTOL_N
 
 
 def test_exact_geometry_keeps_both_tyres_on_the_ground(gk):

@@ -52,10 +52,12 @@ def test_camber_thrust_sign_and_stiffness(gk):
     assert thrust == pytest.approx(tyre["C_phi"] * cornering_stiffness(Fz, tyre), rel=1e-5)
 
 
-def test_rigid_tyres_give_neutral_steer(gk):
+@pytest.mark.parametrize("geometry", ["thesis", "exact"])
+def test_rigid_tyres_give_neutral_steer(gk, geometry):
     """Without slip both contact velocities are along the wheels, so the turn centre is where
     the wheels' axle lines meet in the road plane; and xi (3.34) is 1."""
-    st = solve(gk, roll_deg=[5.0, 15.0, 25.0], radius_m=[50.0, 30.0, 20.0], tyres="rigid")
+    st = solve(gk, roll_deg=[5.0, 15.0, 25.0], radius_m=[50.0, 30.0, 20.0], tyres="rigid",
+               geometry=geometry)
     f = st.fields
     assert f["converged"].all()
     assert np.all(f["slip_front_deg"] < 1e-9) and np.all(f["slip_rear_deg"] < 1e-9)
@@ -66,7 +68,8 @@ def test_rigid_tyres_give_neutral_steer(gk):
         # the rear axle line is x = x(P_r); the front one passes P_f along (-sin D, cos D)
         t = (P_r[0] - P_f[0]) / -np.sin(D)
         centre = P_f[:2] + t * np.array([-np.sin(D), np.cos(D)])
-        assert np.hypot(*centre) == pytest.approx(0.0, abs=1e-9 * rec["radius_m"])
+        # within the kinematic residual's tolerance (1e-9 of sin) times the lever arms
+        assert np.hypot(*centre) == pytest.approx(0.0, abs=1e-7 * rec["radius_m"])
     np.testing.assert_allclose(f["steering_ratio"], 1.0, atol=1e-8)
 
 
@@ -83,13 +86,14 @@ def test_states_converge_and_report_residual(gk_states):
     assert (f["iterations"] >= 1).all()
 
 
-def test_torque_parts_sum_to_the_front_assembly_balance(gk):
+@pytest.mark.parametrize("geometry", ["thesis", "exact"])
+def test_torque_parts_sum_to_the_front_assembly_balance(gk, geometry):
     """The seven parts (moments about Q) add up to the axis component of the moment the rear
     frame must apply on the front assembly, computed here independently about the turn centre
     C with the joint force from the front's own force balance (2.59)-(2.71)."""
     from solver.equilibrium import centripetal
     from solver.rotations import cross
-    r = solve(gk, roll_deg=18.0, radius_m=25.0).record(0)
+    r = solve(gk, roll_deg=18.0, radius_m=25.0, geometry=geometry).record(0)
     v = gk.params
     psi, g = r["yaw_rate"], 9.81
     pts = {k: np.array(p) for k, p in r["points"].items()}
@@ -104,8 +108,9 @@ def test_torque_parts_sum_to_the_front_assembly_balance(gk):
     omega = np.array([0.0, 0.0, psi])
     a_G = centripetal(omega, pts["G_f"])
     F_joint = v["m_f"] * a_G - v["m_f"] * g * k - tyre_force
-    from solver.geometry import thesis_geometry
-    geom = thesis_geometry(gk, np.radians([r["roll_deg"]]), np.radians([r["steer_deg"]]))
+    from solver.geometry import vehicle_geometry
+    geom = vehicle_geometry(gk, np.radians([r["roll_deg"]]), np.radians([r["steer_deg"]]),
+                            geometry)
     J = geom.R_f[0] @ gk.front_tensor() @ geom.R_f[0].T
     t_f = v["r_f"] - v["rho_f"]
     w_f = -psi * np.hypot(*pts["P_f"][:2]) * np.cos(lam_f) / (v["rho_f"] + t_f * np.cos(beta))
@@ -187,8 +192,9 @@ def _printed_balances(vehicle, r):
 @pytest.mark.parametrize("vid", VEHICLES)
 @pytest.mark.parametrize("roll, radius", [(5.0, 60.0), (15.0, 30.0), (22.0, 12.0)])
 def test_printed_balances_hold_at_the_returned_state(vid, roll, radius):
+    # the printed balances assume no pitch (mu = 0): the thesis geometry
     vehicle = load_vehicle(vid)
-    r = solve(vehicle, roll_deg=roll, radius_m=radius).record(0)
+    r = solve(vehicle, roll_deg=roll, radius_m=radius, geometry="thesis").record(0)
     assert r["converged"]
     weight = (vehicle["m_r"] + vehicle["m_f"]) * 9.81
     scale = np.array([weight] * 3 + [weight * vehicle["p"]] * 3)
@@ -197,8 +203,9 @@ def test_printed_balances_hold_at_the_returned_state(vid, roll, radius):
 
 
 def test_printed_torque_parts_match(gk):
-    """(3.36), (3.38), (3.39), (3.42) expanded as printed; (3.40) with its cos/sin typo fixed."""
-    r = solve(gk, roll_deg=18.0, radius_m=25.0).record(0)
+    """(3.36), (3.38), (3.39), (3.42) expanded as printed; (3.40) with its cos/sin typo fixed.
+    As printed means mu = 0: the thesis geometry."""
+    r = solve(gk, roll_deg=18.0, radius_m=25.0, geometry="thesis").record(0)
     v = gk.params
     c, s = np.cos, np.sin
     eps = np.radians(v["epsilon_deg"])
@@ -291,7 +298,11 @@ def test_bank_toward_the_centre_raises_speed(gk):
     adverse = solve(gk, roll_deg=15.0, radius_m=30.0, bank_deg=-10.0).record(0)
     assert adverse["speed_kmh"] < flat["speed_kmh"] < banked["speed_kmh"]
     # roll is measured from the road normal: 15 deg on a 10 deg bank leans 25 deg from the
-    # vertical, on a horizontal radius R cos(10 deg); a point mass gives the speed ratio
+    # vertical, on a horizontal radius R cos(10 deg); a point mass on knife-edge wheels (thick
+    # tyres move the contact under the lean, which the exact geometry models) gives the ratio
+    thin = gk.with_params(rho_f=gk["r_f"], rho_r=gk["r_r"], I_wf=0.0, I_wr=0.0)
+    flat = solve(thin, roll_deg=15.0, radius_m=30.0).record(0)
+    banked = solve(thin, roll_deg=15.0, radius_m=30.0, bank_deg=10.0).record(0)
     ratio = np.sqrt(np.cos(np.radians(10.0)) * np.tan(np.radians(25.0)) / np.tan(np.radians(15)))
     assert banked["speed_kmh"] / flat["speed_kmh"] == pytest.approx(ratio, rel=3e-3)
 

@@ -7,7 +7,7 @@ maps:
   roll_deg: "0:25:5"
   radius_m: "10:150:20"
   chart_speed_kmh: [0, 120]
-  geometry: thesis
+  geometry: exact
   equations: printed
 
 line_radii_m: [50, 150]
@@ -59,4 +59,4 @@ options:
   enabled: true
   vehicles: [grand_king]
   runs:
-    - {geometry: exact, equations: printed}
+    - {geometry: thesis, equations: printed}

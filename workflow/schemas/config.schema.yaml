@@ -80,7 +80,7 @@ properties:
         maxItems: 2
         default: [0, 120]
         description: a speed axis [min, max] in km/h
-      geometry: {$ref: "#/definitions/geometry", default: thesis}
+      geometry: {$ref: "#/definitions/geometry", default: exact}
       equations: {$ref: "#/definitions/equations", default: printed}
   line_radii_m: {$ref: "#/definitions/radii", default: [50, 150]}
   comparison_radii_m: {$ref: "#/definitions/radii", default: [10, 50, 150]}

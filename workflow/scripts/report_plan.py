@@ -6,7 +6,7 @@ study name, so a new vehicle or study variant appears in the report without temp
 
 from __future__ import annotations
 
-DEFAULT_OPTIONS = ("thesis", "printed")
+DEFAULT_OPTIONS = ("exact", "printed")   # config/config.yaml maps.geometry / equations
 TORQUE_RADII = (10.0, 50.0, 150.0)
 TORQUE_VEHICLE = "grand_king"
 POSTURE_POINT = (15.0, 30.0)   # roll (deg), radius (m) of thesis Fig 5-15

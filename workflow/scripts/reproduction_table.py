@@ -24,7 +24,7 @@ from solver.variants import build_variant  # noqa: E402
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 cfg = sm.params.reproduction
 variants = sm.params.variants          # only the vehicles the thesis publishes phi10 for
-THESIS = {"equations": "appendix", "rear_d0_typo": True}
+THESIS = {"geometry": "thesis", "equations": "appendix", "rear_d0_typo": True}
 
 calibration = next(v for v in variants.values() if v["vehicle"] == cfg["calibration_vehicle"])
 base = load_vehicle(calibration["vehicle_file"])

@@ -78,7 +78,7 @@ def camber():
 def options():
     cols, rows = effects(["vehicle", "geometry", "equations"], base_of=lambda r: r["base"])
     lib.write_csv(out, cols, rows, digits=6)
-    rule_caption("Model options (SPEC section 5) against the default geometry 'thesis', "
+    rule_caption("Model options (SPEC section 5) against the default geometry 'exact', "
                  "equations 'printed'")
 
 
