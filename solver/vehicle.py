@@ -13,6 +13,7 @@ import yaml
 
 from .bodies import Body, make_body, physical_problems, tensor_from_products
 from .errors import InputError
+from .estimates import estimate_note, fill_estimates
 from .geometry import axis_offset_of_q
 
 SCHEMA_PATH = Path(__file__).with_name("schemas") / "vehicle.schema.yaml"
@@ -49,6 +50,7 @@ class Vehicle:
     rider_override: Body | None = field(default=None)
     has_rider_override: bool = False
     notes: tuple = ()
+    estimated: tuple = ()     # keys filled by solver.estimates: {"key", "value", "rule", ...}
 
     @property
     def name(self) -> str:
@@ -152,6 +154,7 @@ def vehicle_from_mapping(data, source="<memory>") -> Vehicle:
     if not isinstance(data, dict):
         raise InputError(f"{source}: expected a mapping of thesis symbols to numbers, "
                          f"got {type(data).__name__}")
+    data, estimated = fill_estimates(data, source)
     schema = _schema()
     for key, value in data.items():
         if isinstance(value, float) and not math.isfinite(value):
@@ -166,7 +169,9 @@ def vehicle_from_mapping(data, source="<memory>") -> Vehicle:
         raise InputError(_schema_message(errors[0], source, schema))
     params = {**TYRE_DEFAULTS, **OTHER_DEFAULTS, **data}
     _check_consistency(params, source)
-    vehicle = Vehicle(params=params, source=source)
+    vehicle = Vehicle(params=params, source=source, estimated=estimated)
+    if estimated:
+        vehicle = vehicle.with_note(estimate_note(estimated))
     offset = axis_offset_of_q(params)
     if abs(offset) > 1e-3:
         vehicle = vehicle.with_note(
