@@ -50,3 +50,54 @@ def csv_text(columns: dict) -> str:
     for row in zip(*(columns[n] for n in names), strict=True):
         writer.writerow([repr(float(v)) for v in row])
     return out.getvalue()
+
+
+def main(argv=None):
+    """python -m solver.measure.synthetic VEHICLE --radius R --speed A:B:STEP --seed N --out F"""
+    import argparse
+    import sys
+    from decimal import InvalidOperation
+    from pathlib import Path
+
+    from ..errors import InputError
+    from ..grids import grid_values
+    from ..vehicle import load_vehicle
+
+    parser = argparse.ArgumentParser(prog="python -m solver.measure.synthetic",
+                                     description="Write a synthetic constant-radius test file: "
+                                     "the model plus stated Gaussian noise on the outputs.")
+    parser.add_argument("vehicle")
+    parser.add_argument("--radius", type=float, required=True, help="circle radius (m)")
+    parser.add_argument("--speed", required=True, help="speeds start:stop:step (km/h)")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--out", required=True, help="file name; must contain 'synthetic'")
+    parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                        help="change a vehicle key of the stated truth, e.g. N0_f=250")
+    args = parser.parse_args(argv)
+    try:
+        if "synthetic" not in Path(args.out).name:
+            raise InputError(f"--out {args.out}: expected a file name containing 'synthetic'")
+        vehicle = load_vehicle(args.vehicle)
+        changes = {}
+        for item in args.set:
+            key, _, value = item.partition("=")
+            if key not in vehicle.params:
+                raise InputError(f"--set {item}: {key!r} is not a vehicle key")
+            changes[key] = float(value)
+        start, stop, step = args.speed.split(":")
+        if float(step) <= 0 or float(stop) < float(start):
+            raise InputError(f"--speed {args.speed}: expected start:stop:step, step > 0")
+        speeds = grid_values(start, stop, step)
+        columns = synthetic_points(vehicle.with_params(**changes), speeds, args.radius,
+                                   seed=args.seed)
+    except (InputError, ValueError, InvalidOperation) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+    Path(args.out).write_text(csv_text(columns), encoding="utf-8")
+    print(f"{args.out}: {len(columns['radius_m'])} points, noise (1 sigma) {DEFAULT_NOISE}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

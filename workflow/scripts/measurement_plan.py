@@ -1,0 +1,58 @@
+"""Which measurement jobs a run has: read at parse time, so a bad file stops the run first.
+
+`plan(measurement_dir, vehicle_files, calibration)` checks every
+`<measurement_dir>/<vehicle_id>/<test>.csv` (solver.measure.files) and returns the tests and the
+vehicles to calibrate; InputError (one line) on the first bad file. No files, no jobs.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import yaml
+
+from solver.errors import InputError
+from solver.fitting import TIED
+from solver.measure import OUTPUTS, discover_measurements
+from solver.vehicle import SCHEMA_PATH
+
+
+def plan(measurement_dir, vehicle_files: dict, calibration: dict, config_file="config") -> dict:
+    """{"tests": [...], "vehicles": {vehicle_id: [test records]}, "warnings": [...]}."""
+    found = discover_measurements(Path(measurement_dir), set(vehicle_files))
+    tests, by_vehicle, warnings = [], {}, []
+    for m in found:
+        record = {"vehicle": m.vehicle_id, "test": m.test, "file": m.path,
+                  "synthetic": m.synthetic, "inputs": list(m.inputs), "outputs": list(m.outputs),
+                  "n_points": m.n_points, "warnings": list(m.warnings)}
+        tests.append(record)
+        by_vehicle.setdefault(m.vehicle_id, []).append(record)
+        warnings.extend(m.warnings)
+    check_calibration(calibration, config_file)
+    return {"tests": tests, "vehicles": by_vehicle, "warnings": warnings}
+
+
+def check_calibration(block: dict, config_file="config"):
+    """What the schema cannot say: parameter names are vehicle keys, bounds are in order."""
+    properties = yaml.safe_load(SCHEMA_PATH.read_text(encoding="utf-8"))["properties"]
+    numeric = sorted(k for k, v in properties.items() if v.get("type") != "string"
+                     and v.get("type") != "boolean")
+    for name, bounds in block["parameters"].items():
+        if name not in numeric and name not in TIED:
+            raise InputError(f"{config_file}: key 'calibration.parameters.{name}' is not known: "
+                             f"expected a numeric vehicle key or {', '.join(TIED)} "
+                             f"(one of {', '.join(numeric)})")
+        low, high = bounds
+        if not low < high:
+            raise InputError(f"{config_file}: key 'calibration.parameters.{name}' = "
+                             f"[{low}, {high}]: expected [low, high] with low < high")
+    for key in ("weights", "scales"):
+        for name in block[key]:
+            if name not in OUTPUTS:
+                raise InputError(f"{config_file}: key 'calibration.{key}.{name}' is not known: "
+                                 f"expected one of {', '.join(OUTPUTS)}")
+
+
+def test_files(the_plan, vehicle) -> list[str]:
+    """The test files of one vehicle (input of its calibration job)."""
+    return [t["file"] for t in the_plan["vehicles"].get(vehicle, [])]
