@@ -15,6 +15,7 @@ include: "workflow/rules/maps.smk"
 include: "workflow/rules/studies.smk"
 include: "workflow/rules/diagnostics.smk"
 include: "workflow/rules/report.smk"
+include: "workflow/rules/measurements.smk"
 
 
 rule all:
@@ -24,3 +25,4 @@ rule all:
         "results/tables/validation.csv",
         branch(REPRODUCTION_ACTIVE, then="results/tables/reproduction.csv"),
         "reports/report.html",
+        MEASUREMENT_TARGETS,

@@ -19,6 +19,8 @@ if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))  # the solver/ next to this Snakefile is the one tracked below
 
 from solver.grids import grid_count, grid_values  # noqa: E402 (needs the path above)
+from solver.estimates import fill_estimates  # noqa: E402
+from solver.errors import InputError  # noqa: E402
 
 # The file a bad key came from: the last --configfile if given, else the Snakefile's default.
 _CONFIG_FILES = list(workflow.overwrite_configfiles or []) or list(workflow.configfiles)
@@ -161,7 +163,11 @@ for _path in sorted(VEHICLES_DIR.glob("*.yaml")):
     if not isinstance(_data, dict):
         raise PipelineInputError(f"{_path}: expected a mapping of vehicle keys, got {_data!r}")
     if VEHICLE_SCHEMA.exists():
-        check_schema(_data, VEHICLE_SCHEMA, _path)
+        try:  # keys marked `estimate` (or omitted inertias) are filled as the solver fills them
+            _filled = fill_estimates(_data, _path)[0]
+        except InputError as exc:
+            raise PipelineInputError(str(exc))
+        check_schema(_filled, VEHICLE_SCHEMA, _path)
     _name = _data.get("name", _vid)
     if _name in _names:
         fail(_path, "name", _name, f"a name not already used by {_names[_name]}")

@@ -224,3 +224,34 @@ properties:
         properties:
           roll_deg: {type: number, exclusiveMinimum: -90, exclusiveMaximum: 90}
           radius_m: {type: number, exclusiveMinimum: 0}
+  measurements_dir:
+    type: string
+    default: config/measurements
+    description: a folder of measurement files <vehicle_id>/<test>.csv (model against measurement)
+  calibration:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: the fit of each vehicle that has measurement files (solver/fitting.py)
+    properties:
+      parameters:
+        type: object
+        minProperties: 1
+        description: vehicle keys to fit (or N0 for N0_f = N0_r), each with bounds [low, high]
+        additionalProperties:
+          type: array
+          items: {type: number}
+          minItems: 2
+          maxItems: 2
+          description: bounds [low, high] of a fitted parameter
+        default: {N0_f: [20.0, 2000.0], N0_r: [20.0, 2000.0], C_phi_f: [0.0, 0.2], t0_f: [0.0, 0.05], M1_f: [0.0, 0.1]}
+      weights:
+        type: object
+        description: weight of each measured output in the fit (0 leaves it out)
+        additionalProperties: {type: number, minimum: 0, description: "a weight >= 0"}
+        default: {roll_deg: 1.0, steer_deg: 1.0, steering_torque_Nm: 1.0}
+      scales:
+        type: object
+        description: standard deviation assumed for an output where a file has no <output>_sd column
+        additionalProperties: {type: number, exclusiveMinimum: 0, description: "a standard deviation > 0"}
+        default: {roll_deg: 0.5, steer_deg: 0.1, steering_torque_Nm: 1.0}
