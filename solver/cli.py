@@ -6,13 +6,10 @@ Bad input gives one line on stderr naming what and where, exit code 2, and no ou
 from __future__ import annotations
 
 import argparse
-import csv
-import io
 import json
 import math
 import os
 import sys
-import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -20,8 +17,9 @@ import numpy as np
 from .errors import InputError
 from .geometry import GEOMETRIES
 from .grids import grid_count, grid_values
+from .io import atomic_text, format_columns, header_line
 from .solve import EQUATIONS, Options
-from .states import SCALAR_FIELDS, solve
+from .states import SCALAR_FIELDS, phi10, solve
 from .vehicle import load_vehicle
 
 
@@ -72,6 +70,7 @@ def _grid(name, low=None, high=None, low_open=False):
 
 
 MAX_GRID = 10_000
+CHUNK_STATES = 32_768   # states solved at once by `map` (about 120 MB of solver arrays)
 ROLL = dict(low=-89.999, high=90.0)
 RADIUS = dict(low=0.0, low_open=True)
 
@@ -130,56 +129,37 @@ def _jsonable(value):
     return value
 
 
-def format_table(table):
-    """CSV text of a solver table: fixed float format, so equal inputs give equal bytes."""
-    buffer = io.StringIO()
-    writer = csv.writer(buffer, lineterminator="\n")
-    writer.writerow(SCALAR_FIELDS)
-    columns = [table[k] for k in SCALAR_FIELDS]
-    for row in zip(*columns, strict=True):
-        writer.writerow([_cell(v) for v in row])
-    return buffer.getvalue()
+def write_map(out, vehicle, roll, radius, options, chunk_states=CHUNK_STATES):
+    """Solve the roll x radius grid in chunks of whole roll rows and write its CSV.
 
-
-def _cell(value):
-    if isinstance(value, (bool, np.bool_)):
-        return "True" if value else "False"
-    if isinstance(value, (int, np.integer)):
-        return str(int(value))
-    if isinstance(value, (float, np.floating)):
-        return f"{float(value):.10g}"
-    return str(value)
-
-
-def write_atomic(path, text):
-    """Write via a temporary file in the same folder, so no half-written result is left."""
-    path = Path(path)
-    folder = path.parent if str(path.parent) else Path(".")
-    if folder.exists() and not folder.is_dir():
-        raise InputError(f"--out {path}: {folder} is not a folder")
-    if not folder.is_dir():
-        raise InputError(f"--out {path}: folder {folder} does not exist")
-    try:
-        handle, tmp = tempfile.mkstemp(dir=folder, prefix=f".{path.name}.", suffix=".tmp")
-    except OSError as exc:
-        raise InputError(f"--out {path}: cannot write in {folder} ({exc.strerror})") from None
-    try:
-        with os.fdopen(handle, "w", encoding="utf-8", newline="") as out:
-            out.write(text)
-        os.replace(tmp, path)
-    except OSError as exc:
-        Path(tmp).unlink(missing_ok=True)
-        raise InputError(f"--out {path}: cannot write ({exc.strerror})") from None
+    phi10 (for the region labels) is found once; each chunk is solved, formatted and appended,
+    so memory stays bounded for any grid. States are solved independently, so the bytes do not
+    depend on the chunk size.
+    """
+    f10 = phi10(vehicle, **options)
+    rows_per_chunk = max(1, chunk_states // radius.size)
+    with atomic_text(out) as handle:
+        handle.write(header_line(SCALAR_FIELDS))
+        for start in range(0, roll.size, rows_per_chunk):
+            r2, R2 = np.meshgrid(roll[start:start + rows_per_chunk], radius, indexing="ij")
+            table = solve(vehicle, roll_deg=r2, radius_m=R2, phi10_deg=f10, **options).table()
+            handle.write(format_columns([table[k] for k in SCALAR_FIELDS]))
 
 
 def _map(args, vehicle):
     out = Path(args.out)
+    folder = out.parent if str(out.parent) else Path(".")
+    if folder.exists() and not folder.is_dir():
+        raise InputError(f"--out {out}: {folder} is not a folder")
+    if not folder.is_dir():
+        raise InputError(f"--out {out}: folder {folder} does not exist")
     if out.exists() and not os.access(out, os.W_OK):
         raise InputError(f"--out {out}: file is not writable")
-    roll, radius = np.meshgrid(args.roll, args.radius, indexing="ij")
-    states = solve(vehicle, roll_deg=roll, radius_m=radius, bank_deg=args.bank,
-                   geometry=args.geometry, equations=args.equations)
-    write_atomic(out, format_table(states.table()))
+    options = {"bank_deg": args.bank, "geometry": args.geometry, "equations": args.equations}
+    try:
+        write_map(out, vehicle, args.roll, args.radius, options)
+    except OSError as exc:
+        raise InputError(f"--out {out}: cannot write in {folder} ({exc.strerror})") from None
 
 
 def main(argv=None):

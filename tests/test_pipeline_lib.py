@@ -72,8 +72,3 @@ def test_ratio_classes_from_inverse_ratio():
     assert maplib.ratio_class(inv) == "> 1 / 0..1 / inf / < 0"
 
 
-def test_fixed_formatting():
-    assert maplib.fmt(True) == "True" and maplib.fmt(np.bool_(False)) == "False"
-    assert maplib.fmt(0.1 + 0.2) == "0.3" and maplib.fmt(-0.0) == "0"
-    assert maplib.fmt(float("nan")) == "nan" and maplib.fmt(np.int64(3)) == "3"
-    assert maplib.fmt(1234567.891, 6) == "1.23457e+06"

@@ -18,6 +18,10 @@ ROOT = Path(workflow.basedir)
 if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))  # the solver/ next to this Snakefile is the one tracked below
 
+from workflow.lib.plan import jobs_import_solver_from  # noqa: E402 (needs the path above)
+
+jobs_import_solver_from(ROOT)
+
 from solver.grids import grid_count, grid_values  # noqa: E402 (needs the path above)
 from solver.estimates import fill_estimates  # noqa: E402
 from solver.errors import InputError  # noqa: E402
@@ -455,8 +459,8 @@ STUDY_TABLES = {
 }
 
 
-def study_inputs(name, kinds=("map", "lines")):
-    return variant_outputs(study_ids(name), kinds)
+def study_inputs(name, kind):
+    return variant_outputs(study_ids(name), [kind])
 
 
 def validation_region_variants():

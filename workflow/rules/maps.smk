@@ -7,7 +7,7 @@ wildcard_constraints:
 
 rule solve_variant:
     input:
-        vehicle=lookup(dpath="{variant}/vehicle_file", within=SOLVE),
+        vehicle=lambda w: SOLVE[w.variant]["vehicle_file"],
         solver=SOLVER_SOURCES,
         lib=MAPLIB,
     output:
@@ -15,7 +15,8 @@ rule solve_variant:
         lines="results/lines/{variant}.json",
         regions="results/tables/regions_{variant}.csv",
     params:
-        variant=lookup(dpath="{variant}", within=SOLVE),
+        id="{variant}",
+        variant=lambda w: SOLVE[w.variant],
     conda:
         ENV
     log:

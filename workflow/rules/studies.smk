@@ -17,12 +17,15 @@ rule manifest:
 
 rule comparison_table:
     input:
-        maps=study_inputs("comparison"),
+        maps=study_inputs("comparison", "map"),
+        lines=study_inputs("comparison", "lines"),
         lib=LIB,
     output:
         table="results/tables/comparison.csv",
     params:
-        study=lookup(dpath="comparison", within=STUDIES, default={"rows": []}),
+        kind="comparison",
+        ids=study_ids("comparison"),
+        study=STUDIES.get("comparison", {"rows": []}),
         radii=config["comparison_radii_m"],
         line_radii=config["line_radii_m"],
     conda:
@@ -39,12 +42,15 @@ rule comparison_table:
 
 rule effect_table:
     input:
-        maps=lambda w: study_inputs(w.study),
+        maps=lambda w: study_inputs(w.study, "map"),
+        lines=lambda w: study_inputs(w.study, "lines"),
         lib=LIB,
     output:
         table="results/tables/{study}.csv",
     params:
-        study=lookup(dpath="{study}", within=STUDIES),
+        kind="{study}",
+        ids=lambda w: study_ids(w.study),
+        study=lambda w: STUDIES[w.study],
         line_radii=config["line_radii_m"],
     wildcard_constraints:
         study="perturbation|powertrain|camber|options",
@@ -62,14 +68,17 @@ rule effect_table:
 
 rule posture_table:
     input:
-        maps=study_inputs("posture"),
+        maps=study_inputs("posture", "map"),
+        lines=study_inputs("posture", "lines"),
         vehicle=lambda w: VEHICLE_FILES[config["posture"]["base"]],
         solver=SOLVER_SOURCES,
         lib=LIB,
     output:
         table="results/tables/posture.csv",
     params:
-        study=lookup(dpath="posture", within=STUDIES, default={"rows": []}),
+        kind="posture",
+        ids=study_ids("posture"),
+        study=STUDIES.get("posture", {"rows": []}),
         solve=lambda w: {v: SOLVE[v] for v in study_ids("posture")},
         line_radii=config["line_radii_m"],
     conda:

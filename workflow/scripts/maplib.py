@@ -1,4 +1,4 @@
-"""One variant's map: CSV/JSON output, characteristic lines, region table.
+"""One variant's map: characteristic lines and region table (I/O is solver.io).
 
 Used by the solve job (so a change here reruns every solve) and by the study tables. Kept free
 of Snakemake so it can be imported and tested on its own.
@@ -6,14 +6,18 @@ of Snakemake so it can be imported and tested on its own.
 
 from __future__ import annotations
 
-import csv
-import json
 import math
 import os
 import sys
 from pathlib import Path
 
 import numpy as np
+
+from solver.io import Map, read_json, write_json
+from solver.io import write_rows as write_csv  # the name the report's test fixtures use
+
+__all__ = ["LINES", "Map", "REGIONS", "REGION_COLUMNS", "characteristic_lines", "lines_json",
+           "read_lines", "region_rows", "speed_on_line", "write_csv", "write_json"]
 
 REGIONS = ("I", "II", "III", "IV", "I'", "I''")
 LINES = ("phi10", "delta0", "tau0", "xi1")
@@ -22,113 +26,10 @@ LINE_ALIASES = {"xi_inf": "delta0"}
 
 
 def use_workdir_solver():
-    """Import the solver/ of the working directory: it is the copy the rules track as input."""
+    """Kept for old callers: the workflow puts its solver/ first on PYTHONPATH (common.smk)."""
     cwd = os.getcwd()
     if cwd not in sys.path:
         sys.path.insert(0, cwd)
-
-
-# --------------------------------------------------------------------------- formatting / IO
-def fmt(value, digits=10):
-    """Fixed, platform-independent text for one CSV cell."""
-    if isinstance(value, (bool, np.bool_)):
-        return "True" if value else "False"
-    if isinstance(value, (int, np.integer)):
-        return str(int(value))
-    if isinstance(value, (float, np.floating)):
-        v = float(value)
-        if math.isnan(v):
-            return "nan"
-        if math.isinf(v):
-            return "inf" if v > 0 else "-inf"
-        text = f"{v:.{digits}g}"
-        return "0" if text in ("-0", "0") else text
-    if value is None:
-        return ""
-    return str(value)
-
-
-def write_csv(path, columns, rows, digits=10):
-    """Write rows (sequences in `columns` order) with fixed formatting and '\n' line ends."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp")
-    with open(tmp, "w", newline="", encoding="utf-8") as fh:
-        writer = csv.writer(fh, lineterminator="\n")
-        writer.writerow(columns)
-        for row in rows:
-            writer.writerow([fmt(v, digits) for v in row])
-    tmp.replace(path)
-
-
-def write_json(path, data, indent=None):
-    """Stable JSON (rounded floats, no NaN); compact unless `indent` is given."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp")
-    separators = (",", ": ") if indent is not None else (",", ":")
-    text = json.dumps(clean_json(data), indent=indent, separators=separators, allow_nan=False)
-    tmp.write_text(text + "\n", encoding="utf-8")
-    tmp.replace(path)
-
-
-def clean_json(obj):
-    """Round floats for stable JSON; NaN / inf become null."""
-    if isinstance(obj, dict):
-        return {k: clean_json(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [clean_json(v) for v in obj]
-    if isinstance(obj, (np.bool_, bool)):
-        return bool(obj)
-    if isinstance(obj, (np.integer,)):
-        return int(obj)
-    if isinstance(obj, (float, np.floating)):
-        v = float(obj)
-        if not math.isfinite(v):
-            return None
-        return float(f"{v:.8g}")
-    return obj
-
-
-class Map:
-    """One variant's map as 2-D arrays over (roll, radius)."""
-
-    def __init__(self, columns: dict):
-        self.roll = np.unique(np.asarray(columns["roll_deg"], float))
-        self.radius = np.unique(np.asarray(columns["radius_m"], float))
-        shape = (self.roll.size, self.radius.size)
-        n = shape[0] * shape[1]
-        if len(columns["roll_deg"]) != n:
-            raise ValueError("map is not a full (roll x radius) grid")
-        order = np.lexsort((np.asarray(columns["radius_m"], float),
-                            np.asarray(columns["roll_deg"], float)))
-        self.f = {}
-        for key, values in columns.items():
-            arr = np.asarray(values)[order]
-            if arr.dtype.kind in "fiub":
-                arr = arr.astype(float) if key not in ("valid", "converged") else arr.astype(bool)
-            self.f[key] = arr.reshape(shape)
-        self.valid = self.f["valid"].astype(bool)
-
-    def __getitem__(self, key):
-        return self.f[key]
-
-    @classmethod
-    def read(cls, path):
-        with open(path, newline="", encoding="utf-8") as fh:
-            reader = csv.reader(fh)
-            header = next(reader)
-            rows = list(reader)
-        cols = {}
-        for i, key in enumerate(header):
-            raw = [r[i] for r in rows]
-            if key in ("valid", "converged"):
-                cols[key] = np.array([v == "True" for v in raw])
-            elif key in ("invalid_reason", "region"):
-                cols[key] = np.array(raw, dtype=object)
-            else:
-                cols[key] = np.array([float(v) if v != "" else np.nan for v in raw])
-        return cls(cols)
 
 
 # --------------------------------------------------------------------------- lines
@@ -143,18 +44,18 @@ def inverse_ratio(ratio):
 def _interp(m: Map, values2d, roll, radius):
     """Bilinear interpolation of a (roll, radius) field at points; nan outside the grid."""
     roll, radius = np.asarray(roll, float), np.asarray(radius, float)
-    if m.roll.size < 2 or m.radius.size < 2:
+    if m.roll_deg.size < 2 or m.radius_m.size < 2:
         return np.full(roll.shape, np.nan)
-    i = np.clip(np.searchsorted(m.roll, roll, side="right") - 1, 0, m.roll.size - 2)
-    j = np.clip(np.searchsorted(m.radius, radius, side="right") - 1, 0, m.radius.size - 2)
-    t = (roll - m.roll[i]) / (m.roll[i + 1] - m.roll[i])
-    u = (radius - m.radius[j]) / (m.radius[j + 1] - m.radius[j])
+    i = np.clip(np.searchsorted(m.roll_deg, roll, side="right") - 1, 0, m.roll_deg.size - 2)
+    j = np.clip(np.searchsorted(m.radius_m, radius, side="right") - 1, 0, m.radius_m.size - 2)
+    t = (roll - m.roll_deg[i]) / (m.roll_deg[i + 1] - m.roll_deg[i])
+    u = (radius - m.radius_m[j]) / (m.radius_m[j + 1] - m.radius_m[j])
     v = np.asarray(values2d, float)
     out = ((1 - t) * (1 - u) * v[i, j] + t * (1 - u) * v[i + 1, j]
            + (1 - t) * u * v[i, j + 1] + t * u * v[i + 1, j + 1])
     eps = 1e-9
-    outside = ((roll < m.roll[0] - eps) | (roll > m.roll[-1] + eps)
-               | (radius < m.radius[0] - eps) | (radius > m.radius[-1] + eps))
+    outside = ((roll < m.roll_deg[0] - eps) | (roll > m.roll_deg[-1] + eps)
+               | (radius < m.radius_m[0] - eps) | (radius > m.radius_m[-1] + eps))
     return np.where(outside, np.nan, out)
 
 
@@ -162,12 +63,12 @@ def contour(m: Map, values2d, level):
     """Polylines [(radius, roll) arrays] of values2d == level over the valid states."""
     import contourpy
 
-    if m.roll.size < 2 or m.radius.size < 2:
+    if m.roll_deg.size < 2 or m.radius_m.size < 2:
         return []
     z = np.ma.masked_array(values2d, mask=~m.valid | ~np.isfinite(values2d))
     if z.mask.all():
         return []
-    gen = contourpy.contour_generator(x=m.radius, y=m.roll, z=z, line_type="Separate")
+    gen = contourpy.contour_generator(x=m.radius_m, y=m.roll_deg, z=z, line_type="Separate")
     out = []
     for seg in gen.lines(level):
         seg = np.asarray(seg, float)
@@ -225,8 +126,7 @@ def lines_json(variant, phi10_deg, lines):
 
 
 def read_lines(path):
-    data = json.loads(Path(path).read_text(encoding="utf-8"))
-    return data
+    return read_json(path)
 
 
 def speed_on_line(polylines, radius):

@@ -3,19 +3,16 @@
 import numpy as np
 import studylib as lib
 
-sm = snakemake  # noqa: F821 (injected by Snakemake)
-study = sm.params.study
-radii = [float(r) for r in sm.params.line_radii]
-out = sm.output.table
+from solver.io import TABLE_DIGITS, write_rows
 
 
 def phi(lines):
     return float("nan") if lines["phi10_deg"] is None else float(lines["phi10_deg"])
 
 
-def comparison():
-    tau_radii = [float(r) for r in sm.params.radii]
-    data = lib.load(r["id"] for r in study["rows"])
+def comparison(study, data, params):
+    radii = [float(r) for r in params.line_radii]
+    tau_radii = [float(r) for r in params.radii]
     cols = ["variant", "vehicle", "rider", "phi10_deg", "region_I_V_min_kmh",
             "region_I_V_max_kmh", *[f"tau0_V_R{r:g}_kmh" for r in tau_radii],
             *[f"xi_inf_V_R{r:g}_kmh" for r in radii]]
@@ -27,18 +24,15 @@ def comparison():
         rows.append([r["id"], r["vehicle"], r["rider"], phi(lines), *rng,
                      *[lib.speed_on_line(lines["lines"]["tau0"], x) for x in tau_radii],
                      *[lib.speed_on_line(lines["lines"]["delta0"], x) for x in radii]])
-    lib.write_csv(out, cols, rows, digits=6)
-    lib.caption(out, "Vehicle comparison (thesis 5-1): phi10, the speed range of region I and "
-                "the speeds of the tau0 and xi-infinity (delta0) lines at given radii; the "
-                "lowest crossing speed where a line crosses a radius twice; blank = no line.")
+    caption = ("Vehicle comparison (thesis 5-1): phi10, the speed range of region I and the "
+               "speeds of the tau0 and xi-infinity (delta0) lines at given radii; the lowest "
+               "crossing speed where a line crosses a radius twice; blank = no line.")
+    return cols, rows, caption
 
 
-def effects(key_cols, base_of=None):
+def effects(study, data, radii, key_cols, base_of=None):
     """One row per study row: key columns + effect columns against the base variant."""
-    ids = {r["id"] for r in study["rows"]}
-    ids |= {study["base"]} if "base" in study else set()
-    ids |= {r["base"] for r in study["rows"] if "base" in r}
-    data = lib.load(sorted(ids))
+    radii = [float(r) for r in radii]
     rows = []
     for r in study["rows"]:
         base = base_of(r) if base_of else study["base"]
@@ -49,54 +43,46 @@ def effects(key_cols, base_of=None):
     return ["variant", "base", *key_cols, *lib.effect_columns(radii)], rows
 
 
-def rule_caption(what):
-    lib.caption(out, f"{what}. {lib.EFFECT_RULE}")
+def perturbation(study, data, params):
+    cols, rows = effects(study, data, params.line_radii, ["parameter", "factor"])
+    return cols, rows, "Parameter perturbation on the base vehicle (thesis Tables 4-7 to 4-15)"
 
 
-def perturbation():
-    cols, rows = effects(["parameter", "factor"])
-    lib.write_csv(out, cols, rows, digits=6)
-    rule_caption("Parameter perturbation on the base vehicle (thesis Tables 4-7 to 4-15)")
+def powertrain(study, data, params):
+    cols, rows = effects(study, data, params.line_radii, ["key", "label", "added_mass_kg"])
+    return cols, rows, ("EV and hybrid conversions compared with the base scooter (thesis "
+                        "Tables 5-4, 5-5); added_mass_kg = mass added minus mass removed")
 
 
-def powertrain():
-    cols, rows = effects(["key", "label", "added_mass_kg"])
-    lib.write_csv(out, cols, rows, digits=6)
-    rule_caption("EV and hybrid conversions compared with the base scooter (thesis Tables 5-4, "
-                 "5-5); added_mass_kg = mass added minus mass removed")
-
-
-def camber():
+def camber(study, data, params):
     flat = next(r["id"] for r in study["rows"] if r["bank_deg"] == 0.0)
-    cols, rows = effects(["bank_deg"], base_of=lambda r: flat)
-    lib.write_csv(out, cols, rows, digits=6)
-    rule_caption("Road bank sweep (thesis 5-4): how phi10, the tau0 line and the xi-infinity "
-                 "line move with the bank angle, each against the flat road; positive bank "
-                 "tilts the road toward the turn centre")
+    cols, rows = effects(study, data, params.line_radii, ["bank_deg"], base_of=lambda r: flat)
+    return cols, rows, ("Road bank sweep (thesis 5-4): how phi10, the tau0 line and the "
+                        "xi-infinity line move with the bank angle, each against the flat road; "
+                        "positive bank tilts the road toward the turn centre")
 
 
-def options():
-    cols, rows = effects(["vehicle", "geometry", "equations"], base_of=lambda r: r["base"])
-    lib.write_csv(out, cols, rows, digits=6)
-    rule_caption("Model options (SPEC section 5) against the default geometry 'exact', "
-                 "equations 'printed'")
+def options(study, data, params):
+    cols, rows = effects(study, data, params.line_radii, ["vehicle", "geometry", "equations"],
+                         base_of=lambda r: r["base"])
+    return cols, rows, ("Model options (SPEC section 5) against the default geometry 'exact', "
+                        "equations 'printed'")
 
 
-def posture():
-    lib.use_workdir_solver()
+def posture(study, data, params):
     from solver import load_vehicle, solve
     from solver.variants import build_variant
 
+    radii = [float(r) for r in params.line_radii]
     check = study["speed_check"]
     rows_in = [{"id": study["base"], "key": "upright", "label": "Rider upright",
                 "pitch_deg": 0.0, "lean_deg": 0.0}, *study["rows"]]
-    data = lib.load(sorted({r["id"] for r in rows_in}))
     bm, bl = data[study["base"]]
     cols = ["variant", "base", "key", "label", "pitch_deg", "lean_deg",
             *lib.effect_columns(radii), "check_V_kmh", "check_valid"]
     rows = []
     for r in rows_in:
-        job = sm.params.solve[r["id"]]
+        job = params.solve[r["id"]]
         veh = build_variant(load_vehicle(job["vehicle_file"]), job["spec"])
         st = solve(veh, roll_deg=float(check["roll_deg"]), radius_m=float(check["radius_m"]),
                    bank_deg=job["bank_deg"], geometry=job["geometry"],
@@ -106,14 +92,27 @@ def posture():
                      *lib.effect_values(bm, bl, vm, vl, radii),
                      float(np.asarray(st["speed_kmh"]).ravel()[0]),
                      bool(np.asarray(st["valid"]).ravel()[0])])
-    lib.write_csv(out, cols, rows, digits=6)
-    rule_caption(f"Rider posture (thesis Tables 5-7, 5-8); check_V_kmh = speed of the state "
-                 f"solved at roll {check['roll_deg']:g} deg, R = {check['radius_m']:g} m "
-                 f"(thesis Fig 5-15)")
+    return cols, rows, (f"Rider posture (thesis Tables 5-7, 5-8); check_V_kmh = speed of the "
+                        f"state solved at roll {check['roll_deg']:g} deg, R = "
+                        f"{check['radius_m']:g} m (thesis Fig 5-15)")
 
 
-BUILDERS = {"comparison_table": comparison, "posture_table": posture,
-            "perturbation": perturbation, "powertrain": powertrain, "camber": camber,
-            "options": options}
-BUILDERS[sm.rule if sm.rule in BUILDERS else sm.wildcards.study]()
-lib.note(sm, f"wrote {out}")
+BUILDERS = {"comparison": comparison, "perturbation": perturbation, "powertrain": powertrain,
+            "posture": posture, "camber": camber, "options": options}
+PLAIN_CAPTION = {"comparison"}      # the others also state the direction rule
+
+
+def main(inputs, outputs, params):
+    """inputs.maps / inputs.lines: the files of params.ids (same order); params.kind: the study."""
+    data = lib.load(params.ids, inputs.maps, inputs.lines)
+    cols, rows, caption = BUILDERS[params.kind](params.study, data, params)
+    write_rows(outputs.table, cols, rows, TABLE_DIGITS)
+    if params.kind not in PLAIN_CAPTION:
+        caption = f"{caption}. {lib.EFFECT_RULE}"
+    lib.caption(outputs.table, caption)
+    return f"wrote {outputs.table}"
+
+
+if __name__ == "__main__":
+    sm = snakemake  # noqa: F821 (injected by Snakemake)
+    lib.note(sm, main(sm.input, sm.output, sm.params))

@@ -10,16 +10,9 @@ import math
 from pathlib import Path
 
 import numpy as np
-from maplib import (
-    Map,
-    inverse_ratio,
-    note,
-    read_lines,
-    speed_on_line,
-    use_workdir_solver,
-    write_csv,
-    write_json,
-)
+from maplib import Map, inverse_ratio, note, speed_on_line, use_workdir_solver, write_csv
+
+from solver.io import read_json, read_map, write_json
 
 __all__ = ["EFFECT_RULE", "Map", "caption", "direction", "effect_columns", "effect_values",
            "line_direction", "line_move", "load", "note", "speed_on_line", "use_workdir_solver",
@@ -89,8 +82,8 @@ def line_move(base_polys, var_polys, radii, grid_radii):
 
 def shared_grid(a: Map, b: Map):
     """Index grids selecting the (roll, radius) states two maps have in common."""
-    ra, rb = np.round(a.roll, 9), np.round(b.roll, 9)
-    qa, qb = np.round(a.radius, 9), np.round(b.radius, 9)
+    ra, rb = np.round(a.roll_deg, 9), np.round(b.roll_deg, 9)
+    qa, qb = np.round(a.radius_m, 9), np.round(b.radius_m, 9)
     roll, radius = np.intersect1d(ra, rb), np.intersect1d(qa, qb)
     ia = np.ix_(np.searchsorted(ra, roll), np.searchsorted(qa, radius))
     ib = np.ix_(np.searchsorted(rb, roll), np.searchsorted(qb, radius))
@@ -132,9 +125,11 @@ def caption(path, text, columns=None):
     path = Path(path)
     write_json(path.with_suffix(".meta.json"), {"caption": text, "columns": columns or {}},
                indent=1)
-def load(ids):
-    """Maps and lines of the given variant ids from results/."""
-    out = {}
-    for vid in ids:
-        out[vid] = (Map.read(f"results/maps/{vid}.csv"), read_lines(f"results/lines/{vid}.json"))
-    return out
+
+
+def load(ids, maps, lines):
+    """{id: (Map, lines)} of the variants `ids`, from the matching map and lines files."""
+    if not len(ids) == len(maps) == len(lines):
+        raise ValueError(f"{len(ids)} variant ids for {len(maps)} maps and {len(lines)} lines")
+    return {vid: (read_map(m), read_json(path))
+            for vid, m, path in zip(ids, maps, lines, strict=True)}

@@ -1,0 +1,247 @@
+"""Reading and writing results: one cell format, one atomic writer, one map reader.
+
+Every CSV of the project (the CLI's maps, the pipeline's maps and tables) is written here, so
+equal values give equal bytes everywhere: floats as "%.<digits>g" (10 digits for maps), -0.0 as
+"0", NaN as "nan", infinities as "inf" / "-inf", booleans as "True" / "False", None as "".
+Files are written to a temporary file in the target folder and moved into place, so a result is
+either complete or absent; they get the permissions the umask gives, like any other tool's.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import os
+import tempfile
+from collections.abc import Iterable, Mapping, Sequence
+from contextlib import contextmanager
+from pathlib import Path
+
+import numpy as np
+
+from .errors import InputError
+
+MAP_DIGITS = 10          # significant digits of a map cell
+TABLE_DIGITS = 6         # of a study or region table cell
+JSON_DIGITS = 8          # of a float in a results JSON file
+CHUNK_ROWS = 20_000      # rows formatted at once (bounds the memory of a large table)
+BOOL_FIELDS = ("valid", "converged")
+TEXT_FIELDS = ("invalid_reason", "region")
+_SPECIAL = frozenset(',"\r\n')
+
+
+# --------------------------------------------------------------------------- cells
+def format_cell(value, digits: int = MAP_DIGITS) -> str:
+    """Fixed, platform-independent text for one CSV cell (the rule of the module docstring)."""
+    if isinstance(value, (bool, np.bool_)):
+        return "True" if value else "False"
+    if isinstance(value, (int, np.integer)):
+        return str(int(value))
+    if isinstance(value, (float, np.floating)):
+        return f"%.{digits}g" % (float(value) + 0.0)   # + 0.0 turns -0.0 into 0.0
+    if value is None:
+        return ""
+    return str(value)
+
+
+def _column_cells(values, digits: int) -> tuple[str, list]:
+    """(printf spec, Python values) of one column, so a whole row formats in one `%`."""
+    arr = np.asarray(values)
+    kind = arr.dtype.kind
+    if kind == "b":
+        return "%s", np.where(arr, "True", "False").tolist()
+    if kind in "iu":
+        return "%d", arr.tolist()
+    if kind == "f":
+        return f"%.{digits}g", (arr.astype(float) + 0.0).tolist()
+    values = arr.tolist()
+    if all(type(v) is str for v in values):        # text columns: nothing to format
+        return "%s", [_quoted(v) for v in values]
+    return "%s", [_quoted(format_cell(v, digits)) for v in values]
+
+
+def _quoted(text: str) -> str:
+    """The csv module's minimal quoting, for text cells."""
+    if _SPECIAL.isdisjoint(text):
+        return text
+    return '"' + text.replace('"', '""') + '"'
+
+
+def format_columns(columns: Sequence, digits: int = MAP_DIGITS) -> str:
+    """CSV lines (no header) of equal-length columns, formatted column by column."""
+    specs, cells = zip(*(_column_cells(c, digits) for c in columns), strict=True)
+    row = ",".join(specs) + "\n"
+    return "".join([row % r for r in zip(*cells, strict=True)])
+
+
+def format_rows(rows: Iterable[Sequence], digits: int = TABLE_DIGITS) -> str:
+    """CSV lines (no header) of row sequences, each cell by format_cell."""
+    return "".join(",".join(_quoted(format_cell(v, digits)) for v in r) + "\n" for r in rows)
+
+
+def header_line(names: Sequence[str]) -> str:
+    return ",".join(_quoted(str(n)) for n in names) + "\n"
+
+
+# --------------------------------------------------------------------------- atomic files
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+@contextmanager
+def atomic_text(path):
+    """A text handle whose content replaces `path` only when the block ends without error.
+
+    The temporary file sits in the target folder (so os.replace is atomic) and gets the mode
+    0666 minus the umask, as open() would give; on error it is removed and `path` is untouched.
+    """
+    path = Path(path)
+    folder = path.parent if str(path.parent) else Path(".")
+    handle, tmp = tempfile.mkstemp(dir=folder, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        os.fchmod(handle, 0o666 & ~_umask())
+        with os.fdopen(handle, "w", encoding="utf-8", newline="") as out:
+            yield out
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def write_text(path, text: str) -> None:
+    with atomic_text(path) as out:
+        out.write(text)
+
+
+def write_columns(path, columns: Mapping[str, Sequence], digits: int = MAP_DIGITS) -> None:
+    """A CSV of named, equal-length columns (a solver table), in chunks of CHUNK_ROWS rows."""
+    with atomic_text(path) as out:
+        out.write(header_line(list(columns)))
+        arrays = [np.asarray(c) for c in columns.values()]
+        n = len(arrays[0]) if arrays else 0
+        for start in range(0, n, CHUNK_ROWS):
+            out.write(format_columns([a[start:start + CHUNK_ROWS] for a in arrays], digits))
+
+
+def write_rows(path, header: Sequence[str], rows: Iterable[Sequence],
+               digits: int = TABLE_DIGITS) -> None:
+    """A CSV of rows (small tables), each cell by format_cell."""
+    with atomic_text(path) as out:
+        out.write(header_line(header))
+        out.write(format_rows(rows, digits))
+
+
+def json_ready(obj, digits: int = JSON_DIGITS):
+    """Floats rounded to `digits` significant digits, NaN / inf as null, numpy as Python."""
+    if isinstance(obj, dict):
+        return {k: json_ready(v, digits) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [json_ready(v, digits) for v in obj]
+    if isinstance(obj, (np.bool_, bool)):
+        return bool(obj)
+    if isinstance(obj, np.integer):
+        return int(obj)
+    if isinstance(obj, (float, np.floating)):
+        v = float(obj)
+        return float(f"{v:.{digits}g}") if math.isfinite(v) else None
+    return obj
+
+
+def write_json(path, data, indent: int | None = None) -> None:
+    """Stable JSON (json_ready values, no NaN); compact unless `indent` is given."""
+    separators = (",", ": ") if indent is not None else (",", ":")
+    text = json.dumps(json_ready(data), indent=indent, separators=separators, allow_nan=False)
+    write_text(path, text + "\n")
+
+
+def read_json(path):
+    try:
+        with open(path, encoding="utf-8") as handle:
+            return json.load(handle)
+    except json.JSONDecodeError as exc:
+        raise InputError(f"{path}: line {exc.lineno}: not valid JSON ({exc.msg})") from None
+
+
+# --------------------------------------------------------------------------- maps
+class Map:
+    """One map (docs/CONTRACT.md) as 2-D arrays over its (roll, radius) grid.
+
+    `roll_deg` and `radius_m` are the sorted grid axes; `m[field]` is a (roll, radius) array:
+    float for numbers, bool for `valid` / `converged`, str objects for the text fields.
+    """
+
+    def __init__(self, columns: Mapping[str, Sequence]):
+        roll = np.asarray(columns["roll_deg"], float)
+        radius = np.asarray(columns["radius_m"], float)
+        self.roll_deg, self.radius_m = np.unique(roll), np.unique(radius)
+        shape = (self.roll_deg.size, self.radius_m.size)
+        if roll.size != shape[0] * shape[1]:
+            raise ValueError(f"map of {roll.size} states is not a full grid of {shape[0]} rolls "
+                             f"x {shape[1]} radii")
+        order = np.lexsort((radius, roll))
+        self.fields = {}
+        for key, values in columns.items():
+            arr = np.asarray(values)[order]
+            if key in BOOL_FIELDS:
+                arr = arr.astype(bool)
+            elif arr.dtype.kind in "fiu":
+                arr = arr.astype(float)
+            self.fields[key] = arr.reshape(shape)
+        self.valid = self.fields["valid"]
+
+    def __getitem__(self, key):
+        return self.fields[key]
+
+    def __contains__(self, key):
+        return key in self.fields
+
+
+def _parse_column(path, name, raw, line0):
+    if name in BOOL_FIELDS:
+        values = np.asarray(raw, dtype=object)
+        ok = (values == "True") | (values == "False")
+        if not ok.all():
+            row = int(np.argmin(ok))
+            raise InputError(f"{path}: line {line0 + row}, column '{name}' = {raw[row]!r}: "
+                             "expected True or False")
+        return values == "True"
+    if name in TEXT_FIELDS:
+        return np.asarray(raw, dtype=object)
+    try:
+        return np.asarray(raw, dtype=float)
+    except ValueError:
+        for row, text in enumerate(raw):
+            try:
+                float(text)
+            except ValueError:
+                raise InputError(f"{path}: line {line0 + row}, column '{name}' = {text!r}: "
+                                 "expected a number") from None
+        raise
+
+
+def read_map(path, required: Sequence[str] = ("roll_deg", "radius_m", "valid")) -> Map:
+    """Read a map CSV written by write_columns; a missing or malformed file is an error."""
+    with open(path, newline="", encoding="utf-8") as handle:
+        reader = csv.reader(handle)
+        header = next(reader, None)
+        rows = list(reader)
+    if not header:
+        raise InputError(f"{path}: empty file: expected a map CSV with a header line")
+    missing = [k for k in required if k not in header]
+    if missing:
+        raise InputError(f"{path}: line 1: column '{missing[0]}' is missing: expected the "
+                         "map columns of docs/CONTRACT.md")
+    for i, row in enumerate(rows):
+        if len(row) != len(header):
+            raise InputError(f"{path}: line {i + 2}: {len(row)} cells: expected "
+                             f"{len(header)}")
+    cells = list(zip(*rows, strict=True)) if rows else [()] * len(header)
+    columns = {name: _parse_column(path, name, list(raw), 2)
+               for name, raw in zip(header, cells, strict=True)}
+    try:
+        return Map(columns)
+    except ValueError as exc:
+        raise InputError(f"{path}: {exc}: expected one state per (roll, radius)") from None
