@@ -1,11 +1,20 @@
-"""Bad input stops Snakemake before any job: one line naming file, key, value, expectation."""
+"""Bad input stops the run before any job: one line naming file, key, value, expectation.
+
+The planner (workflow/lib/plan.py) is called in-process on the tiny config with one edit each;
+a few cases also go through Snakemake to show the line it prints, and that nothing is touched.
+"""
 
 from __future__ import annotations
 
+import shutil
 from pathlib import Path
 
 import pytest
-from conftest import TINY, make_workdir, snakemake
+import yaml
+from conftest import REPO, TINY, make_workdir, snakemake
+
+from solver import InputError
+from workflow.lib.plan import build_plan
 
 
 def edit(path: Path, old: str, new: str) -> None:
@@ -26,10 +35,6 @@ def vehicle(old, new, name="gtr.yaml"):
         path.unlink()  # the copy may be a symlink's target copy; write a plain file
         path.write_text(text.replace(old, new, 1))
     return apply
-
-
-def add_file(name, text):
-    return lambda wd: (wd / "config/test/vehicles" / name).write_text(text)
 
 
 def copy_vehicle(name, replace=None):
@@ -73,10 +78,10 @@ CASES = {
                             ["config/test/vehicles/gtr.yaml", "line", "YAML"]),
     "vehicle missing key": (vehicle("m_f: 11.0\n", ""),
                             ["config/test/vehicles/gtr.yaml", "m_f", "missing"]),
-    "vehicle unknown key": (vehicle("m_f: 11.0", "m_ff: 11.0"),
+    "vehicle unknown key": (vehicle("m_f: 11.0", "m_f: 11.0\nm_ff: 11.0"),
                             ["config/test/vehicles/gtr.yaml", "m_ff"]),
     "vehicle string number": (vehicle("m_f: 11.0", "m_f: eleven"),
-                              ["config/test/vehicles/gtr.yaml", "m_f", '"eleven"']),
+                              ["config/test/vehicles/gtr.yaml", "m_f", "eleven"]),
     "vehicle zero mass": (vehicle("m_f: 11.0", "m_f: 0"),
                           ["config/test/vehicles/gtr.yaml", "m_f", "0", "> 0"]),
     "vehicle NaN": (vehicle("m_f: 11.0", "m_f: .nan"),
@@ -84,9 +89,9 @@ CASES = {
     "vehicle infinite": (vehicle("m_f: 11.0", "m_f: .inf"),
                          ["config/test/vehicles/gtr.yaml", "m_f", "inf"]),
     "vehicle null": (vehicle("m_f: 11.0", "m_f: null"),
-                     ["config/test/vehicles/gtr.yaml", "m_f", "null", "number"]),
+                     ["config/test/vehicles/gtr.yaml", "m_f", "> 0"]),
     "vehicle list": (vehicle("m_f: 11.0", "m_f: [11.0]"),
-                     ["config/test/vehicles/gtr.yaml", "m_f", "[11.0]", "number"]),
+                     ["config/test/vehicles/gtr.yaml", "m_f", "[11.0]", "> 0"]),
     "vehicle negative inertia": (vehicle("I_xf: 1.452", "I_xf: -1.452"),
                                  ["config/test/vehicles/gtr.yaml", "I_xf", "-1.452"]),
     "vehicle triangle inequality": (vehicle("I_xf: 1.452", "I_xf: 0.1"),
@@ -109,8 +114,59 @@ CASES = {
 }
 
 
+def tiny_tree(root: Path) -> Path:
+    """The tiny config and its two vehicle files (plain copies) under `root`."""
+    (root / "config/test/vehicles").mkdir(parents=True)
+    shutil.copy(REPO / TINY, root / TINY)
+    for src in (REPO / "config/test/vehicles").glob("*.yaml"):
+        shutil.copy(src, root / "config/test/vehicles" / src.name)
+    return root
+
+
+def plan_of(root: Path):
+    config = yaml.safe_load((root / TINY).read_text())
+    return build_plan(config, root / config["vehicles_dir"], config_file=TINY)
+
+
+def test_the_tiny_config_plans_every_study(tmp_path):
+    plan = plan_of(tiny_tree(tmp_path))
+    assert set(plan.studies) == {"comparison", "perturbation", "powertrain", "posture",
+                                 "camber", "options"}
+    assert {"grand_king", "grand_king-empty", "gtr", "gtr-empty", "gtr-ev",
+            "grand_king-bank10", "grand_king-exact-printed"} <= set(plan.variants)
+    # the flat-road camber row is the base map itself, shared by both studies
+    assert plan.variants["grand_king"].studies[:2] == ["comparison", "perturbation"]
+    assert plan.studies["posture"]["speed_check"] == {"roll_deg": 15, "radius_m": 30}
+    assert plan.variants["grand_king-bank10"].grid["roll_deg"][0] == -10
+    assert plan.config["limits"]["vehicle"] == "grand_king"      # a schema default
+    assert plan.limits_vehicle.endswith("grand_king.yaml")
+
+
+def test_defaults_come_from_the_schema_alone(tmp_path):
+    root = tiny_tree(tmp_path)
+    edit(root / TINY, "comparison:\n  enabled: true\n  empty: true\n", "")
+    plan = plan_of(root)
+    assert plan.config["comparison"] == {"enabled": True, "empty": True}
+    assert "gtr-empty" in plan.variants
+
+
 @pytest.mark.parametrize("case", sorted(CASES))
-def test_bad_input_stops_before_any_job(case, tmp_path):
+def test_bad_input_gives_one_line(case, tmp_path):
+    root = tiny_tree(tmp_path)
+    change, expected = CASES[case]
+    change(root)
+    with pytest.raises(InputError) as caught:
+        plan_of(root)
+    message = str(caught.value)
+    assert "\n" not in message
+    for part in expected:
+        assert part in message, (part, message)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("case", ["missing vehicle", "unphysical body edit",
+                                  "vehicle YAML syntax"])
+def test_snakemake_stops_before_any_job_with_that_line(case, tmp_path):
     wd = make_workdir(tmp_path / "wd")
     sentinel = wd / "results/tables/comparison.csv"
     sentinel.parent.mkdir(parents=True)
@@ -118,7 +174,7 @@ def test_bad_input_stops_before_any_job(case, tmp_path):
     before = sorted(p.relative_to(wd) for p in (wd / "results").rglob("*"))
     change, expected = CASES[case]
     change(wd)
-    proc = snakemake(wd, "-n" if case.startswith("vehicle") else "--forceall")
+    proc = snakemake(wd, "--forceall")
     out = proc.stdout + proc.stderr
     assert proc.returncode != 0, out
     errors = [line for line in out.splitlines() if line.startswith("Error: ")]

@@ -10,7 +10,7 @@ rule reproduction_table:
         table="results/tables/reproduction.csv",
         meta="results/tables/reproduction.meta.json",
     params:
-        reproduction=lookup(dpath="reproduction", within=config, default={}),
+        reproduction=config.get("reproduction", {}),
         variants=REPRODUCTION,
     conda:
         ENV
@@ -26,13 +26,13 @@ rule reproduction_table:
 
 rule limits_table:
     input:
-        vehicle=LIMITS_VEHICLE,
+        vehicle=PLAN.limits_vehicle,
         solver=SOLVER_SOURCES,
         lib=MAPLIB,
     output:
         table="results/tables/limits.csv",
     params:
-        limits=LIMITS,
+        limits=config["limits"],
     conda:
         ENV
     log:

@@ -7,7 +7,7 @@ wildcard_constraints:
 
 rule solve_variant:
     input:
-        vehicle=lambda w: SOLVE[w.variant]["vehicle_file"],
+        vehicle=lambda w: solve_job(w)["vehicle_file"],
         solver=SOLVER_SOURCES,
         lib=MAPLIB,
     output:
@@ -16,7 +16,7 @@ rule solve_variant:
         regions="results/tables/regions_{variant}.csv",
     params:
         id="{variant}",
-        variant=lambda w: SOLVE[w.variant],
+        variant=solve_job,
     conda:
         ENV
     log:

@@ -79,7 +79,7 @@ rule posture_table:
         kind="posture",
         ids=study_ids("posture"),
         study=STUDIES.get("posture", {"rows": []}),
-        solve=lambda w: {v: SOLVE[v] for v in study_ids("posture")},
+        solve=lambda w: {v: PLAN.variants[v].solve_job() for v in study_ids("posture")},
         line_radii=config["line_radii_m"],
     conda:
         ENV

@@ -137,6 +137,7 @@ properties:
       hub_motor_spin_inertia:
         type: [number, "null"]
         exclusiveMinimum: 0
+        default: null
         description: a spin inertia > 0 (kg m^2) or null
       variants:
         type: object
@@ -224,6 +225,7 @@ properties:
         properties:
           roll_deg: {type: number, exclusiveMinimum: -90, exclusiveMaximum: 90}
           radius_m: {type: number, exclusiveMinimum: 0}
+        default: {roll_deg: 15, radius_m: 30}
   measurements_dir:
     type: string
     default: config/measurements
@@ -255,3 +257,27 @@ properties:
         description: standard deviation assumed for an output where a file has no <output>_sd column
         additionalProperties: {type: number, exclusiveMinimum: 0, description: "a standard deviation > 0"}
         default: {roll_deg: 0.5, steer_deg: 0.1, steering_torque_Nm: 1.0}
+  limits:
+    type: object
+    additionalProperties: false
+    description: the exact limits of the validation chapter (results/tables/limits.csv)
+    default: {}
+    properties:
+      vehicle:
+        $ref: "#/definitions/vehicle_id"
+        default: grand_king
+        description: "the vehicle whose tyres are thinned (if absent from vehicles_dir: its first file)"
+      whipple_roll_deg: {$ref: "#/definitions/positive", default: 0.2}
+      whipple_speeds_mps:
+        type: array
+        minItems: 1
+        items: {$ref: "#/definitions/positive"}
+        default: [2.0, 3.0, 4.5, 6.0, 8.0, 10.0]
+        description: a non-empty list of speeds > 0 (m/s)
+      thin_radius_m: {$ref: "#/definitions/positive", default: 50.0}
+      thin_roll_deg:
+        type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90}
+        default: [5.0, 10.0, 15.0, 20.0, 25.0]
+        description: a non-empty list of roll angles in (0, 90) deg
