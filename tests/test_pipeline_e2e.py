@@ -4,12 +4,15 @@ from __future__ import annotations
 
 import csv
 import json
+import subprocess
+import sys
+import time
 from pathlib import Path
 
 import numpy as np
 import pytest
 import yaml
-from conftest import REPO, snakemake
+from conftest import REPO, TARGETS, TINY, make_workdir, snakemake, tables
 
 pytestmark = pytest.mark.slow
 
@@ -101,3 +104,27 @@ def test_banked_runs_cover_negative_roll_and_compare_with_the_flat_road(tiny_run
     bank = camber["grand_king-bank10"]
     assert bank["base"] == "grand_king" and int(bank["shared_valid_states"]) > 0
     assert bank["torque"] in ("up", "down")
+
+
+def test_a_second_run_in_the_same_directory_stops_at_the_lock(tiny_run, tmp_path):
+    wd = make_workdir(tmp_path / "wd")
+    first = subprocess.Popen(
+        [sys.executable, "-m", "snakemake", *TARGETS, "--cores", "1",
+         "--replace-workflow-config", "--configfile", TINY],
+        cwd=wd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    locks = wd / ".snakemake/locks"
+    deadline = time.monotonic() + 300
+    while not (locks.is_dir() and any(locks.iterdir())):
+        assert first.poll() is None, first.communicate()[0]
+        assert time.monotonic() < deadline, "the first run never took the lock"
+        time.sleep(0.05)
+    second = snakemake(wd)
+    log = first.communicate(timeout=600)[0]
+    assert first.returncode == 0, log
+    out = second.stdout + second.stderr
+    assert second.returncode != 0, out
+    assert "Directory cannot be locked" in out and "--unlock" in out, out
+    assert "Traceback" not in out, out
+    # nothing corrupted: the first run's tables are those of an undisturbed run
+    assert tables(wd) == tables(tiny_run)
+    assert "Directory cannot be locked" in (REPO / "README.md").read_text()
