@@ -1,40 +1,63 @@
 #!/usr/bin/env bash
-# Pipeline benchmark (not a test): wall time of the full default pipeline from clean with
-# --cores 2, then of the rerun after adding one vehicle. Targets (issue 3): <= 90 s, <= 20 s.
-# Runs in a temporary copy of the repository, so results/ and reports/ here are left alone.
-#   bash benchmarks/pipeline_bench.sh            (KEEP=1 keeps the copy)
+# Pipeline benchmark (not a test), this tree against the base commit in one run, --cores 2:
+#   - dry run from clean (the DAG build before the first job),
+#   - the full default pipeline from clean,
+#   - the rerun after adding one vehicle,
+#   - a no-op dry run (`snakemake -n` with nothing to do).
+# Each figure is printed with its ratio to the base (BASE_REF, default the commit before the
+# speed work of issue 10). Targets (issue 10): from clean <= 0.5x, one vehicle <= 0.6x, no-op
+# dry run <= 3 s. Both run in temporary copies, so results/ and reports/ here are left alone.
+#   bash benchmarks/pipeline_bench.sh            (KEEP=1 keeps the copies; ONLY=this skips base)
 set -euo pipefail
 repo="$(cd "$(dirname "$0")/.." && pwd)"
 snakemake="$repo/.venv/bin/snakemake"
+base_ref="${BASE_REF:-3d2f3f0}"
+items=(Snakefile workflow config solver profiles reports matplotlibrc)
 work="$(mktemp -d "${TMPDIR:-/tmp}/pipeline-bench.XXXXXX")"
 [ "${KEEP:-0}" = 1 ] || trap 'rm -rf "$work"' EXIT
 
-for item in Snakefile workflow config solver profiles reports matplotlibrc; do
-    [ -e "$repo/$item" ] && cp -rL "$repo/$item" "$work/"
+mkdir -p "$work/base" "$work/this"
+git -C "$repo" archive "$base_ref" "${items[@]}" | tar -x -C "$work/base"
+for item in "${items[@]}"; do
+    [ -e "$repo/$item" ] && cp -rL "$repo/$item" "$work/this/"
 done
-rm -rf "$work/reports/report.html"
-find "$work" -name __pycache__ -prune -exec rm -rf {} +
-cd "$work"
+for tree in base this; do
+    rm -rf "$work/$tree/reports/report.html" "$work/$tree/results" "$work/$tree/.snakemake"
+    find "$work/$tree" -name __pycache__ -prune -exec rm -rf {} +
+done
 
-jobs_planned() {  # number of jobs a dry run plans (0 when nothing is to be done)
-    local out
-    out="$("$snakemake" --cores 2 -n 2>/dev/null || true)"
-    awk '$1 == "total" {print $2; exit}' <<< "$out"
-}
-
-run() {  # run <label>: time one `snakemake --cores 2`
-    local planned start end ms
-    planned="$(jobs_planned)"
+declare -A seconds jobs
+timed() {  # timed <tree> <figure> <snakemake args...>: wall time (s) into seconds[tree/figure]
+    local tree=$1 figure=$2 start end log="$work/$1-${2// /_}.log"
+    shift 2
     start=$(date +%s%N)
-    "$snakemake" --cores 2 --quiet all > "$work/$1.log" 2>&1 || { cat "$work/$1.log"; exit 1; }
+    (cd "$work/$tree" && "$snakemake" --cores 2 "$@" > "$log" 2>&1) || { cat "$log"; exit 1; }
     end=$(date +%s%N)
-    ms=$(( (end - start) / 1000000 ))
-    printf '%-28s %4s jobs  %4d.%01d s\n' "$1" "${planned:-0}" $((ms / 1000)) $((ms % 1000 / 100))
+    seconds[$tree/$figure]=$(awk -v ns=$((end - start)) 'BEGIN {printf "%.2f", ns / 1e9}')
+    jobs[$tree/$figure]=$(awk '$1 == "total" {print $2; exit}' "$log")
 }
 
-echo "pipeline benchmark: $(nproc) cores, $(date -u +%Y-%m-%dT%H:%MZ), copy in $work"
-run "full run from clean"
-sed 's/^name: .*/name: Benchmark Bike/' config/vehicles/gtr.yaml > config/vehicles/bench_bike.yaml
-run "after adding one vehicle"
-left="$(jobs_planned)"
-echo "left to do afterwards: ${left:-0} jobs (targets: <= 90 s from clean, <= 20 s incremental)"
+echo "pipeline benchmark: $(nproc) cores, base $base_ref, $(date -u +%Y-%m-%dT%H:%MZ)"
+trees=(base this)
+[ "${ONLY:-}" = this ] && trees=(this)
+for tree in "${trees[@]}"; do
+    timed "$tree" "dry run from clean (DAG)" -n
+    timed "$tree" "full run from clean" --quiet all
+    sed 's/^name: .*/name: Benchmark Bike/' "$work/$tree/config/vehicles/gtr.yaml" \
+        > "$work/$tree/config/vehicles/bench_bike.yaml"
+    timed "$tree" "dry run, one vehicle added" -n
+    timed "$tree" "after adding one vehicle" --quiet all
+    timed "$tree" "no-op dry run" -n
+done
+
+printf '%-30s %6s %10s %10s %7s\n' figure jobs base this ratio
+for figure in "dry run from clean (DAG)" "full run from clean" "after adding one vehicle" \
+              "no-op dry run"; do
+    b="${seconds[base/$figure]:-nan}" t="${seconds[this/$figure]}"
+    n="${jobs[this/$figure]:-}"
+    [ "$figure" = "after adding one vehicle" ] && n="${jobs[this/dry run, one vehicle added]:-}"
+    [ "$figure" = "full run from clean" ] && n="${jobs[this/dry run from clean (DAG)]:-}"
+    printf '%-30s %6s %9ss %9ss %6sx\n' "$figure" "${n:-0}" "$b" "$t" \
+        "$(awk -v b="$b" -v t="$t" 'BEGIN {if (b + 0 > 0) printf "%.2f", t / b; else print "-"}')"
+done
+echo "targets: from clean <= 0.50x, one vehicle <= 0.60x, no-op dry run <= 3 s"

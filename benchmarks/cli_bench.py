@@ -1,0 +1,94 @@
+"""CLI benchmark (not a test): `python -m solver` against the base commit, in one run.
+
+For this tree and for a copy of the base commit (BASE_REF, default the commit before the speed
+work of issue 10) it times, as a user would run them (start-up included):
+  - `state grand_king --roll 15 --radius 30` (best of 5),
+  - `map grand_king` on 61 x 60 and on 121 x 120 (best of 3; CSV writing included),
+  - a 1000 x 1000 map (1M states): wall time and peak RSS (skip with LARGE=0),
+and prints each figure with its ratio to the base, plus whether the two trees wrote the same
+bytes. Targets (issue 10): state <= 0.35 s; 121 x 120 map >= 3x faster; 1M map <= 0.3x the
+base time and < 2 GiB peak RSS.
+  .venv/bin/python benchmarks/cli_bench.py
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+BASE_REF = os.environ.get("BASE_REF", "3d2f3f0")
+GRIDS = {"61 x 60": ("0:30:0.5", "5:300:5"), "121 x 120": ("0:30:0.25", "2.5:300:2.5"),
+         "1000 x 1000": ("0:29.97:0.03", "0.3:300:0.3")}
+
+
+def base_tree(folder: Path) -> Path:
+    """The solver/ and config/ of BASE_REF, extracted with git archive."""
+    archive = subprocess.run(["git", "-C", str(REPO), "archive", BASE_REF, "solver", "config"],
+                             check=True, capture_output=True).stdout
+    subprocess.run(["tar", "-x", "-C", str(folder)], input=archive, check=True)
+    return folder
+
+
+def run(tree: Path, args: list[str]) -> tuple[float, float]:
+    """(wall s, peak RSS MiB) of `python -m solver ARGS` run in `tree`."""
+    start = time.perf_counter()
+    proc = subprocess.Popen([sys.executable, "-m", "solver", *args], cwd=tree,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    _, status, usage = os.wait4(proc.pid, 0)
+    wall = time.perf_counter() - start
+    err = proc.stderr.read().decode()
+    proc.stderr.close()
+    if os.waitstatus_to_exitcode(status) != 0:
+        raise SystemExit(f"{tree}: python -m solver {' '.join(args)} failed: {err}")
+    return wall, usage.ru_maxrss / 1024
+
+
+def best(tree, args, repeats):
+    runs = [run(tree, args) for _ in range(repeats)]
+    return min(r[0] for r in runs), max(r[1] for r in runs)
+
+
+def main() -> None:
+    large = os.environ.get("LARGE", "1") != "0"
+    with tempfile.TemporaryDirectory(prefix="cli-bench.") as tmp:
+        tmp = Path(tmp)
+        (tmp / "base").mkdir()
+        trees = {"base": base_tree(tmp / "base"), "this": REPO}
+        print(f"CLI benchmark: {os.cpu_count()} cores, base {BASE_REF}, "
+              f"{time.strftime('%Y-%m-%dT%H:%MZ', time.gmtime())}")
+        print(f"{'figure':34s} {'base':>10s} {'this':>10s} {'ratio':>7s}")
+
+        def show(label, unit, values):
+            ratio = values["this"] / values["base"]
+            print(f"{label:34s} {values['base']:9.3f}{unit} {values['this']:9.3f}{unit} "
+                  f"{ratio:6.2f}x")
+
+        state = ["state", "grand_king", "--roll", "15", "--radius", "30"]
+        show("state (wall, best of 5)", "s", {k: best(t, state, 5)[0] for k, t in trees.items()})
+        for label, (roll, radius) in GRIDS.items():
+            if label.startswith("1000") and not large:
+                continue
+            repeats = 1 if label.startswith("1000") else 3
+            figures, outputs = {}, {}
+            for name, tree in trees.items():
+                out = tmp / f"{name}-{label.replace(' ', '')}.csv"
+                figures[name] = best(tree, ["map", "grand_king", "--roll", roll, "--radius",
+                                            radius, "--out", str(out)], repeats)
+                outputs[name] = out
+            show(f"map {label} (wall{', best of 3' if repeats > 1 else ''})", "s",
+                 {k: v[0] for k, v in figures.items()})
+            show(f"map {label} (peak RSS)", "M", {k: v[1] for k, v in figures.items()})
+            same = outputs["base"].read_bytes() == outputs["this"].read_bytes()
+            mode = oct(outputs["this"].stat().st_mode & 0o777)
+            print(f"{'':34s} same bytes as base: {'yes' if same else 'NO'}; file mode {mode}")
+            for out in outputs.values():
+                out.unlink()
+
+
+if __name__ == "__main__":
+    main()
