@@ -68,7 +68,9 @@ def main() -> None:
             print(f"{label:34s} {values['base']:9.3f}{unit} {values['this']:9.3f}{unit} "
                   f"{ratio:6.2f}x")
 
-        state = ["state", "grand_king", "--roll", "15", "--radius", "30"]
+        # the same model options for both trees (the base's default geometry was 'thesis')
+        options = ["--geometry", "thesis", "--equations", "printed"]
+        state = ["state", "grand_king", "--roll", "15", "--radius", "30", *options]
         show("state (wall, best of 5)", "s", {k: best(t, state, 5)[0] for k, t in trees.items()})
         for label, (roll, radius) in GRIDS.items():
             if label.startswith("1000") and not large:
@@ -78,7 +80,7 @@ def main() -> None:
             for name, tree in trees.items():
                 out = tmp / f"{name}-{label.replace(' ', '')}.csv"
                 figures[name] = best(tree, ["map", "grand_king", "--roll", roll, "--radius",
-                                            radius, "--out", str(out)], repeats)
+                                            radius, *options, "--out", str(out)], repeats)
                 outputs[name] = out
             show(f"map {label} (wall{', best of 3' if repeats > 1 else ''})", "s",
                  {k: v[0] for k, v in figures.items()})

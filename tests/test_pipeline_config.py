@@ -132,8 +132,9 @@ def test_the_tiny_config_plans_every_study(tmp_path):
     plan = plan_of(tiny_tree(tmp_path))
     assert set(plan.studies) == {"comparison", "perturbation", "powertrain", "posture",
                                  "camber", "options"}
-    assert {"grand_king", "grand_king-empty", "gtr", "gtr-empty", "gtr-ev",
-            "grand_king-bank10", "grand_king-exact-printed"} <= set(plan.variants)
+    run = plan.config["options"]["runs"][0]
+    assert {"grand_king", "grand_king-empty", "gtr", "gtr-empty", "gtr-ev", "grand_king-bank10",
+            f"grand_king-{run['geometry']}-{run['equations']}"} <= set(plan.variants)
     # the flat-road camber row is the base map itself, shared by both studies
     assert plan.variants["grand_king"].studies[:2] == ["comparison", "perturbation"]
     assert plan.studies["posture"]["speed_check"] == {"roll_deg": 15, "radius_m": 30}
