@@ -16,6 +16,8 @@ rule reproduction_table:
         ENV
     log:
         "results/logs/reproduction_table.log",
+    # the longest single job, needing no other: start it first so it overlaps the solves
+    priority: 50
     threads: 1
     resources:
         mem_mb=1000,
@@ -37,6 +39,7 @@ rule limits_table:
         ENV
     log:
         "results/logs/limits_table.log",
+    priority: 40
     threads: 1
     resources:
         mem_mb=1000,
