@@ -1,8 +1,19 @@
-"""Solver benchmark (not a test): the Grand King 61 x 60 map, vectorised vs one by one.
+"""Solver benchmark (not a test): each figure beside the recorded base figure and the ratio.
 
-Prints states per second of the vectorised solve (one process, one thread requested) and of
-the same states solved one at a time with scipy.optimize.root at the same tolerance, and
-their ratio. Targets (issue 2): >= 100 000 states/s on one core, >= 50x the per-state loop.
+Figures (issue 10), on the Grand King 61 x 60 map at tolerance 1e-9, one process, one BLAS
+thread, best of 5 unless said:
+- the public call `solve(vehicle, roll_deg=..., radius_m=...)`, region labels (so phi10)
+  included, in states/s, for each geometry;
+- the same with phi10 given (the vectorised solve alone);
+- one `phi10` call (s);
+- `python -m solver state grand_king --roll 15 --radius 30`, wall time with start-up (s);
+- the per-state scipy.optimize.root loop on the same residuals, for scale.
+
+BASE holds the figures of commit 3d2f3f0 (main before the speed work) measured on the project's
+2-core machine with this script. The machine is shared and its load changes by 2x within
+minutes, so `--base DIR` (DIR a checkout of 3d2f3f0, e.g. `git worktree add --detach DIR
+3d2f3f0`) measures the base again in the same run, alternating with the current tree, and
+prints the ratio to that live base as well. `--loop` adds the per-state scipy loop.
 """
 
 import os
@@ -10,63 +21,146 @@ import os
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
+import json  # noqa: E402
+import subprocess  # noqa: E402
+import sys  # noqa: E402
 import time  # noqa: E402
+from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
-from scipy.optimize import root  # noqa: E402
 
-from solver import load_vehicle, solve  # noqa: E402
-from solver.solve import TOLERANCE, Options, _Problem  # noqa: E402
-from solver.states import phi10  # noqa: E402
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, os.environ.get("PYTHONPATH", "").split(os.pathsep)[0] or str(ROOT))
+
+from solver import load_vehicle, phi10, solve  # noqa: E402
+from solver.solve import TOLERANCE, Options  # noqa: E402
+
+# commit 3d2f3f0, measured with this script (best of 5, states/s or seconds)
+BASE = {
+    "solve_labels_thesis": 23_900,
+    "solve_labels_exact": 11_500,
+    "solve_given_phi10_thesis": 60_000,
+    "solve_given_phi10_exact": 21_000,
+    "phi10_thesis_s": 0.125,
+    "phi10_exact_s": 0.150,
+    "state_cli_s": 0.37,
+}
 
 
-def vectorised(vehicle, roll, radius, f10, repeats=5):
+def grid():
+    return np.meshgrid(np.arange(0.0, 30.01, 0.5), np.arange(5.0, 300.1, 5.0), indexing="ij")
+
+
+def best_of(call, repeats=5):
     best = np.inf
     for _ in range(repeats):
         start = time.perf_counter()
-        states = solve(vehicle, roll_deg=roll, radius_m=radius, phi10_deg=f10)
+        result = call()
         best = min(best, time.perf_counter() - start)
-    return best, states
+    return best, result
 
 
-def one_by_one(vehicle, roll, radius, reference, count):
-    """scipy.optimize.root (hybr) on the same three residuals, state by state."""
-    options = Options()
-    eps = np.radians(vehicle["epsilon_deg"])
+def measure():
+    vehicle = load_vehicle("grand_king")
+    roll, radius = grid()
+    n = roll.size
+    out = {}
+    for geometry in ("thesis", "exact"):
+        t, states = best_of(lambda g=geometry: solve(vehicle, roll_deg=roll, radius_m=radius,
+                                                     geometry=g))
+        out[f"solve_labels_{geometry}"] = n / t
+        f10 = phi10(vehicle, geometry=geometry)
+        t, states = best_of(lambda g=geometry, f=f10: solve(
+            vehicle, roll_deg=roll, radius_m=radius, geometry=g, phi10_deg=f))
+        out[f"solve_given_phi10_{geometry}"] = n / t
+        converged = states.fields["converged"]
+        out[f"residual_{geometry}"] = float(np.nanmax(states.fields["residual"][converged]))
+        out[f"converged_{geometry}"] = int(converged.sum())
+        out[f"phi10_{geometry}_s"] = best_of(lambda g=geometry: phi10(vehicle, geometry=g))[0]
+    out["state_cli_s"] = best_of(_state_cli)[0]
+    return out
+
+
+def _state_cli():
+    env = {**os.environ, "PYTHONPATH": sys.path[0]}
+    subprocess.run([sys.executable, "-m", "solver", "state", "grand_king", "--roll", "15",
+                    "--radius", "30"], check=True, capture_output=True, cwd=ROOT, env=env)
+
+
+def one_by_one(count=400):
+    """scipy.optimize.root (hybr) on the roll-radius residuals, state by state, for scale."""
+    from scipy.optimize import root
+
     from solver.geometry import steer_from_kinematic
+    from solver.solve import _Problem
+
+    vehicle = load_vehicle("grand_king")
+    roll, radius = grid()
+    eps = np.radians(vehicle["epsilon_deg"])
     start = time.perf_counter()
-    worst = 0.0
     for phi_deg, R in zip(roll.ravel()[:count], radius.ravel()[:count], strict=True):
         fixed = {"phi": np.array([np.radians(phi_deg)]), "radius": np.array([R])}
-        problem = _Problem(vehicle, options, "roll_radius", fixed)
+        problem = _Problem(vehicle, Options(), "roll_radius", fixed)
         idx = np.array([0])
         x0 = [float(steer_from_kinematic(fixed["phi"], np.arctan(vehicle["p"] / R), eps)[0]),
               0.0, 0.0]
-        sol = root(lambda x, p=problem, i=idx: p.evaluate(np.asarray(x)[None, :], i)[0][0], x0,
-                   method="hybr", tol=TOLERANCE * 1e-3)
-        worst = max(worst, float(np.max(np.abs(problem.evaluate(sol.x[None, :], idx)[0]))))
-    elapsed = time.perf_counter() - start
-    return elapsed, worst
+        root(lambda x, p=problem, i=idx: p.evaluate(np.asarray(x)[None, :], i)[0][0], x0,
+             method="hybr", tol=TOLERANCE * 1e-3)
+    return count / (time.perf_counter() - start)
+
+
+def _measure_in(tree):
+    env = {**os.environ, "PYTHONPATH": str(tree)}
+    done = subprocess.run([sys.executable, __file__, "--json"], check=True, env=env,
+                          capture_output=True, text=True, cwd=ROOT)
+    return json.loads(done.stdout)
 
 
 def main():
-    vehicle = load_vehicle("grand_king")
-    roll, radius = np.meshgrid(np.arange(0.0, 30.01, 0.5), np.arange(5.0, 300.1, 5.0),
-                               indexing="ij")
-    f10 = phi10(vehicle)
-    t_vec, states = vectorised(vehicle, roll, radius, f10)
-    n = roll.size
-    converged = states.fields["converged"]
-    print(f"grid: {roll.shape[0]} x {roll.shape[1]} = {n} states, tolerance {TOLERANCE:g}")
-    print(f"vectorised: {t_vec * 1e3:.1f} ms  ->  {n / t_vec:,.0f} states/s "
-          f"({converged.sum()} converged, max residual "
-          f"{np.nanmax(states.fields['residual'][converged]):.2e})")
-    count = 400
-    t_loop, worst = one_by_one(vehicle, roll, radius, states, count)
-    rate_loop = count / t_loop
-    print(f"scipy.optimize.root one by one ({count} states): {rate_loop:,.0f} states/s "
-          f"(max residual {worst:.2e})")
-    print(f"speed-up: {n / t_vec / rate_loop:.0f}x")
+    if "--json" in sys.argv:
+        print(json.dumps(measure()))
+        return
+    live = None
+    if "--base" in sys.argv:
+        tree = Path(sys.argv[sys.argv.index("--base") + 1]).resolve()
+        runs = [(_measure_in(tree), _measure_in(ROOT)) for _ in range(2)]
+        live = {k: max(r[0][k] for r in runs) if k.startswith("solve")
+                else min(r[0][k] for r in runs) for k in runs[0][0]}
+        figures = {k: max(r[1][k] for r in runs) if k.startswith("solve")
+                   else min(r[1][k] for r in runs) for k in runs[0][1]}
+    else:
+        figures = measure()
+    default = Options().geometry
+    print(f"Grand King 61 x 60 = 3660 states, tolerance {TOLERANCE:g}; default geometry "
+          f"{default}; base = commit 3d2f3f0")
+    rows = [
+        (f"public solve() with region labels, default ({default})",
+         f"solve_labels_{default}", "states/s", True),
+        ("public solve() with region labels, thesis", "solve_labels_thesis", "states/s", True),
+        ("public solve() with region labels, exact", "solve_labels_exact", "states/s", True),
+        ("solve() with phi10 given, thesis", "solve_given_phi10_thesis", "states/s", True),
+        ("solve() with phi10 given, exact", "solve_given_phi10_exact", "states/s", True),
+        ("one phi10 call, thesis", "phi10_thesis_s", "s", False),
+        ("one phi10 call, exact", "phi10_exact_s", "s", False),
+        ("`python -m solver state grand_king --roll 15 --radius 30`", "state_cli_s", "s", False),
+    ]
+    head = f"{'figure':60s} {'now':>10s} {'base':>10s} {'ratio':>7s}"
+    print(head + (f" {'live base':>10s} {'ratio':>7s}" if live else "") + "  (unit)")
+    for label, key, unit, higher_better in rows:
+        now = figures[key]
+        fmt = (lambda x: f"{x:,.0f}") if unit == "states/s" else (lambda x: f"{x:.3f}")
+        cells = f"{label:60s} {fmt(now):>10s}"
+        for base in (BASE[key], live[key] if live else None):
+            if base is not None:
+                ratio = now / base if higher_better else base / now
+                cells += f" {fmt(base):>10s} {ratio:6.2f}x"
+        print(cells + f"  ({unit}{'' if higher_better else '; ratio = base / now'})")
+    for geometry in ("thesis", "exact"):
+        print(f"{geometry}: {figures[f'converged_{geometry}']} converged, max residual "
+              f"{figures[f'residual_{geometry}']:.2e}")
+    print("targets: public solve() >= 200,000 states/s; state CLI <= 0.35 s")
+    if "--loop" in sys.argv:
+        print(f"scipy.optimize.root one by one: {one_by_one():,.0f} states/s")
 
 
 if __name__ == "__main__":

@@ -154,24 +154,57 @@ def _saturated(st, problem):
     return flags[0] | flags[1]
 
 
+PHI10_SCAN_STEP_DEG = 0.5
+PHI10_CANDIDATES = 512      # rolls checked in one refinement solve
+
+
 def phi10(vehicle, *, radius_m=10.0, bank_deg=0.0, geometry=Options.geometry,
           equations="printed", tyres="magic_formula", tol=TOLERANCE, max_roll_deg=60.0,
           resolution_deg=1e-3, rear_d0_typo=False):
-    """The largest valid roll at R_c = 10 m (deg): the phi10 line of the characteristic chart."""
+    """The largest valid roll at R_c = 10 m (deg): the phi10 line of the characteristic chart.
+
+    Two batched solves: a scan every 0.5 deg finds the first invalid roll after the first valid
+    one (a rider leaning out cannot hold small rolls), then every candidate of the bisection
+    grid inside that 0.5 deg bracket (spacing 0.5 / 2^k <= resolution_deg) is solved at once and
+    the last valid candidate before the first invalid one is the answer: the value a bisection
+    would return wherever validity is monotone in the bracket. A resolution finer than
+    0.5 / 512 deg takes one more solve per factor 512.
+    """
     kwargs = dict(bank_deg=bank_deg, geometry=geometry, equations=equations, tyres=tyres,
                   tol=tol, phi10_deg=np.inf, rear_d0_typo=rear_d0_typo)
-    scan = np.arange(0.0, max_roll_deg + 1e-9, 0.5)
-    valid = solve(vehicle, roll_deg=scan, radius_m=radius_m, **kwargs).fields["valid"]
+
+    def validity(rolls):
+        return solve(vehicle, roll_deg=rolls, radius_m=radius_m, **kwargs).fields["valid"]
+
+    scan = np.arange(0.0, max_roll_deg + 1e-9, PHI10_SCAN_STEP_DEG)
+    return _last_valid_roll(validity, scan, resolution_deg, max_roll_deg)
+
+
+def _last_valid_roll(validity, scan, resolution_deg, max_roll_deg):
+    """The search of phi10 given a function from rolls to validity flags (one solve a call)."""
+    valid = validity(scan)
     if not valid.any():
         return float("nan")
-    first_good = int(np.argmax(valid))     # a rider leaning out cannot hold small rolls
+    first_good = int(np.argmax(valid))
     later_bad = np.flatnonzero(~valid[first_good:])
     if later_bad.size == 0:
         return float(max_roll_deg)
     first_bad = first_good + int(later_bad[0])
-    lo, hi = scan[first_bad - 1], scan[first_bad]
-    while hi - lo > resolution_deg:
-        mid = 0.5 * (lo + hi)
-        ok = solve(vehicle, roll_deg=mid, radius_m=radius_m, **kwargs).fields["valid"][0]
-        lo, hi = (mid, hi) if ok else (lo, mid)
+    lo, hi = float(scan[first_bad - 1]), float(scan[first_bad])
+    halvings = 0                        # the bisection grid: (hi - lo) / 2^halvings
+    while (hi - lo) / 2.0**halvings > resolution_deg:
+        halvings += 1
+    per_pass = int(np.log2(PHI10_CANDIDATES))
+    while halvings > 0:
+        k = min(halvings, per_pass)
+        halvings -= k
+        parts = 2**k
+        candidates = lo + (hi - lo) * np.arange(1, parts) / parts
+        ok = validity(candidates)
+        bad = np.flatnonzero(~ok)
+        if bad.size == 0:               # the transition lies in the top sub-interval
+            lo = float(candidates[-1])
+        else:
+            lo, hi = (float(candidates[bad[0] - 1]) if bad[0] > 0 else lo,
+                      float(candidates[bad[0]]))
     return float(lo)
