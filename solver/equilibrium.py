@@ -9,7 +9,11 @@ is the yaw rate about the road normal (so V = psi_n R_c in the road plane).
 
 Everything inertial is proportional to psi_n^2 and every tyre force or moment is linear in
 (N_f, N_r, F_f, F_r, S_r), so for a given configuration the six balances are a linear system
-in y = (N_f, N_r, F_f, F_r, S_r, psi_n^2).
+in y = (N_f, N_r, F_f, F_r, S_r, psi_n^2). The three force balances have unit coefficients on
+N_r, F_r and S_r, and two of the moment balances do not contain F_f: eliminating in that order
+leaves a 2 x 2 system in (N_f, psi_n^2), then F_f, then the rear forces, in closed form.
+
+Vectors are component tuples (x, y, z) of arrays (see solver.geometry), for speed over batches.
 """
 
 from __future__ import annotations
@@ -18,47 +22,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .rotations import cross, dot
+from .rotations import cross
 from .tyre import pneumatic_trail
 
 G = 9.81
-Z = np.array([0.0, 0.0, 1.0])
-Y = np.array([0.0, 1.0, 0.0])
-X = np.array([1.0, 0.0, 0.0])
-
-
-@dataclass
-class Placed:
-    """The configuration placed about the turn centre, with per-unit-yaw-rate inertial terms."""
-
-    r_Pr: np.ndarray
-    r_Pf: np.ndarray
-    r_Q: np.ndarray
-    r_Gr: np.ndarray
-    r_Gf: np.ndarray
-    e_lon: np.ndarray          # front wheel heading in the road plane
-    e_lat: np.ndarray          # front wheel lateral direction in the road plane
-    omega: np.ndarray          # angular velocity per unit psi_n
-    gravity: np.ndarray        # g K
-    spin_r: np.ndarray         # rear wheel spin rate per unit psi_n (negative forward)
-    spin_f: np.ndarray
-
-
-def place(geom, radius, lam_f, lam_r, bank):
-    """Positions about C (3.19)-(3.25) and the kinematic rates (3.14)-(3.16), kappa = 0."""
-    n = radius.shape
-    r_Pr = np.stack([radius * np.sin(lam_r), -radius * np.cos(lam_r), np.zeros(n)], axis=-1)
-    e_lon = np.stack([np.cos(geom.Delta), np.sin(geom.Delta), np.zeros(n)], axis=-1)
-    e_lat = np.stack([-np.sin(geom.Delta), np.cos(geom.Delta), np.zeros(n)], axis=-1)
-    omega = np.stack([np.zeros(n), np.full(n, np.tan(bank)), np.ones(n)], axis=-1)
-    gravity = G * np.array([0.0, np.sin(bank), np.cos(bank)])
-    r_Pf = r_Pr + geom.P_f
-    in_plane_velocity_f = np.stack([-r_Pf[..., 1], r_Pf[..., 0], np.zeros(n)], axis=-1)
-    spin_f = -dot(in_plane_velocity_f, e_lon) / geom.rolling_radius_f
-    spin_r = -radius * np.cos(lam_r) / geom.rolling_radius_r
-    return Placed(r_Pr=r_Pr, r_Pf=r_Pf, r_Q=r_Pr + geom.Q, r_Gr=r_Pr + geom.G_r,
-                  r_Gf=r_Pr + geom.G_f, e_lon=e_lon, e_lat=e_lat, omega=omega,
-                  gravity=np.broadcast_to(gravity, r_Pr.shape), spin_r=spin_r, spin_f=spin_f)
+TORQUE_PARTS = ("gravity", "centripetal", "normal", "lateral", "longitudinal", "tyre_moment",
+                "gyroscopic")
 
 
 def centripetal(omega, r):
@@ -66,18 +35,85 @@ def centripetal(omega, r):
     return cross(omega, cross(omega, r))
 
 
-def body_rate_of_momentum(omega, R, J_body):
-    """omega x (J omega) per unit psi_n^2 with J = R J_body R^T: the central part of dK/dt
-    (2.47)-(2.50), evaluated as matrix-vector products."""
-    in_body = (np.swapaxes(R, -1, -2) @ omega[..., None])
-    return cross(omega, (R @ (J_body @ in_body))[..., 0])
+def _cross(a, b):
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
 
 
-def front_inertial_moment(pl, geom, m_f, I_wf, J_front):
-    """The front assembly's dK/dt about C per unit psi_n^2, split (body, wheel spin)."""
-    body = (cross(pl.r_Gf, m_f * centripetal(pl.omega, pl.r_Gf))
-            + body_rate_of_momentum(pl.omega, geom.R_f, J_front))
-    spin = cross(pl.omega, I_wf * pl.spin_f[..., None] * geom.axle_f)
+def _dot(a, b):
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
+@dataclass
+class Placed:
+    """The configuration placed about the turn centre C (component tuples)."""
+
+    r_pr: tuple
+    r_pf: tuple
+    r_q: tuple
+    r_gr: tuple
+    r_gf: tuple
+    spin_r: np.ndarray         # rear wheel spin rate per unit psi_n (negative forward)
+    spin_f: np.ndarray
+    tan_bank: float            # omega per unit psi_n is (0, tan_bank, 1)
+    gravity: tuple             # g K
+
+    def points(self):
+        """The five points as stacked (n, 3) arrays."""
+        names = {"P_r": self.r_pr, "P_f": self.r_pf, "Q": self.r_q, "G_r": self.r_gr,
+                 "G_f": self.r_gf}
+        out = {}
+        for name, vec in names.items():
+            n = np.shape(vec[0])
+            out[name] = np.stack([np.broadcast_to(c, n) for c in vec], axis=-1)
+        return out
+
+
+def place(geom, radius, sin_lam_r, cos_lam_r, bank):
+    """Positions about C (3.19)-(3.25) and the kinematic rates (3.14)-(3.16), kappa = 0."""
+    xr, yr = radius * sin_lam_r, -radius * cos_lam_r
+    xf, yf = xr + geom.dX, yr + geom.dY
+    # the front contact's in-plane velocity per unit psi_n is (-y, x): along the heading it rolls
+    spin_f = (yf * geom.cos_Delta - xf * geom.sin_Delta) / geom.rolling_radius_f
+    spin_r = -radius * cos_lam_r / geom.rolling_radius_r
+
+    def about_c(vec):
+        return (xr + vec[0], yr + vec[1], vec[2])
+
+    return Placed(r_pr=(xr, yr, 0.0), r_pf=(xf, yf, 0.0), r_q=about_c(geom.q),
+                  r_gr=about_c(geom.g_r), r_gf=about_c(geom.g_f), spin_r=spin_r,
+                  spin_f=spin_f, tan_bank=float(np.tan(bank)),
+                  gravity=(0.0, G * float(np.sin(bank)), G * float(np.cos(bank))))
+
+
+def _centripetal(tb, r):
+    """w x (w x r) for w = (0, tb, 1), written out."""
+    if tb == 0.0:
+        return (-r[0], -r[1], 0.0)
+    return (-(1 + tb * tb) * r[0], tb * r[2] - r[1], tb * r[1] - tb * tb * r[2])
+
+
+def _omega_cross(tb, a):
+    """w x a for w = (0, tb, 1)."""
+    return (tb * a[2] - a[1], a[0], -tb * a[0])
+
+
+def body_momentum(axes, J, tb):
+    """R J R^T w per unit psi_n (the body's angular momentum), R given by its columns and J by
+    (J_xx, J_yy, J_zz, J_xy, J_xz, J_yz) in the body's axes."""
+    w = [col[2] if tb == 0.0 else col[1] * tb + col[2] for col in axes]     # R^T w
+    jxx, jyy, jzz, jxy, jxz, jyz = J
+    jw = [jxx * w[0] + jxz * w[2], jyy * w[1], jxz * w[0] + jzz * w[2]]
+    if np.any(jxy) or np.any(jyz):
+        jw[0] = jw[0] + jxy * w[1]
+        jw[1] = jw[1] + jxy * w[0] + jyz * w[2]
+        jw[2] = jw[2] + jyz * w[1]
+    return tuple(axes[0][i] * jw[0] + axes[1][i] * jw[1] + axes[2][i] * jw[2] for i in range(3))
+
+
+def front_momentum(geom, pl, c):
+    """Front body and front wheel spin angular momenta per unit psi_n (component tuples)."""
+    body = body_momentum(geom.front_axes, c["J_f"], pl.tan_bank)
+    spin = tuple(c["I_wf"] * pl.spin_f * a for a in geom.front_axes[1])
     return body, spin
 
 
@@ -88,110 +124,122 @@ def wheel_moment_coefficients(slip, camber, tyre):
             -tyre["M1"] * camber)                    # -M_Tz = -M1 gamma, M1 per unit N
 
 
-def tyre_moment_coefficients(geom, phi, lam_f, lam_r, tf, tr):
-    """The coefficients of both wheels, front camber beta, rear camber phi."""
-    my_f, mzF_f, mzN_f = wheel_moment_coefficients(lam_f, geom.beta, tf)
-    my_r, mzF_r, mzN_r = wheel_moment_coefficients(lam_r, phi, tr)
-    return {"My_f": my_f, "Mz_f_F": mzF_f, "Mz_f_N": mzN_f,
-            "My_r": my_r, "Mz_r_F": mzF_r, "Mz_r_N": mzN_r}
+@dataclass
+class Balance:
+    """The six balances' coefficients for one configuration (enough to solve and check)."""
+
+    rows: tuple        # per balance: coefficients of (N_f, N_r, F_f, F_r, S_r, psi_n^2)
+    rhs: tuple
 
 
-def balance_system(vehicle, geom, pl, phi, lam_f, lam_r, tf, tr):
+def balance(c, geom, pl, phi, lam_f, lam_r):
     """A y = b: three forces (3.27)-(3.29) and three moments about C (3.31)-(3.33).
 
     Columns: N_f (with S_f = mu_f N_f and the moments M_yf, M_Tz), N_r, F_f, F_r, S_r and
     psi_n^2 (all inertial terms). The contact points lie in the road plane (z = 0), which
-    leaves the moment columns of the tyre forces in the short closed forms filled in below.
+    leaves the moment columns of the tyre forces in the short closed forms below.
     """
-    v = vehicle.params
-    m_r, m_f, mu_f = vehicle.rear.mass, v["m_f"], v["mu_f"]
-    k = tyre_moment_coefficients(geom, phi, lam_f, lam_r, tf, tr)
-    n = phi.shape[0]
-    cD, sD = pl.e_lon[:, 0], pl.e_lon[:, 1]
-    xf, yf = pl.r_Pf[:, 0], pl.r_Pf[:, 1]
-    xr, yr = pl.r_Pr[:, 0], pl.r_Pr[:, 1]
-    A = np.zeros((n, 6, 6))
-    # N_f: force (mu cD, mu sD, 1); moment r_Pf x that + M_yf e_lat + M_zf,N k
-    A[:, 0, 0], A[:, 1, 0], A[:, 2, 0] = mu_f * cD, mu_f * sD, 1.0
-    A[:, 3, 0] = yf - k["My_f"] * sD
-    A[:, 4, 0] = -xf + k["My_f"] * cD
-    A[:, 5, 0] = mu_f * (xf * sD - yf * cD) + k["Mz_f_N"]
-    # N_r
-    A[:, 2, 1] = 1.0
-    A[:, 3, 1], A[:, 4, 1], A[:, 5, 1] = yr, -xr + k["My_r"], k["Mz_r_N"]
-    # F_f along e_lat = (-sD, cD, 0)
-    A[:, 0, 2], A[:, 1, 2] = -sD, cD
-    A[:, 5, 2] = xf * cD + yf * sD + k["Mz_f_F"]
-    # F_r along Y, S_r along X (rear heading)
-    A[:, 1, 3], A[:, 5, 3] = 1.0, xr + k["Mz_r_F"]
-    A[:, 0, 4], A[:, 5, 4] = 1.0, -yr
-    acc = m_r * centripetal(pl.omega, pl.r_Gr) + m_f * centripetal(pl.omega, pl.r_Gf)
-    front_body, front_spin = front_inertial_moment(pl, geom, m_f, v["I_wf"],
-                                                   vehicle.front_tensor())
-    rear = (cross(pl.r_Gr, m_r * centripetal(pl.omega, pl.r_Gr))
-            + body_rate_of_momentum(pl.omega, geom.R_r, vehicle.rear.inertia_array)
-            + cross(pl.omega, v["I_wr"] * pl.spin_r[..., None] * geom.axle_r))
-    A[:, :3, 5] = -acc
-    A[:, 3:, 5] = -(rear + front_body + front_spin)
-    b = np.empty((n, 6))
-    b[:, :3] = -(m_r + m_f) * pl.gravity
-    b[:, 3:] = -(cross(pl.r_Gr, m_r * pl.gravity) + cross(pl.r_Gf, m_f * pl.gravity))
-    return A, b
+    tf, tr = c["tyre_f"], c["tyre_r"]
+    my_f, mzF_f, mzN_f = wheel_moment_coefficients(lam_f, geom.beta, tf)
+    my_r, mzF_r, mzN_r = wheel_moment_coefficients(lam_r, phi, tr)
+    m_r, m_f, mu = c["m_r"], c["m_f"], c["mu_f"]
+    cD, sD = geom.cos_Delta, geom.sin_Delta
+    xf, yf = pl.r_pf[0], pl.r_pf[1]
+    xr, yr = pl.r_pr[0], pl.r_pr[1]
+    tb = pl.tan_bank
+    a_r, a_f = _centripetal(tb, pl.r_gr), _centripetal(tb, pl.r_gf)
+    acc = tuple(m_r * a + m_f * b for a, b in zip(a_r, a_f, strict=True))
+    front_body, front_spin = front_momentum(geom, pl, c)
+    rear_body = body_momentum(geom.rear_axes, c["J_r"], tb)
+    momentum = tuple(rear_body[i] + front_body[i] + front_spin[i]
+                     + c["I_wr"] * pl.spin_r * geom.rear_axes[1][i] for i in range(3))
+    linear = _cross(pl.r_gr, tuple(m_r * a for a in a_r))
+    linear_f = _cross(pl.r_gf, tuple(m_f * a for a in a_f))
+    spin_term = _omega_cross(tb, momentum)
+    K = tuple(linear[i] + linear_f[i] + spin_term[i] for i in range(3))
+    g = pl.gravity
+    weight = -(m_r + m_f)
+    moment_of = tuple(m_r * a + m_f * b for a, b in zip(pl.r_gr, pl.r_gf, strict=True))
+    rows = (
+        (mu * cD, 0.0, -sD, 0.0, 1.0, -acc[0]),
+        (mu * sD, 0.0, cD, 1.0, 0.0, -acc[1]),
+        (1.0, 1.0, 0.0, 0.0, 0.0, -acc[2]),
+        (yf - my_f * sD, yr, 0.0, 0.0, 0.0, -K[0]),
+        (-xf + my_f * cD, -xr + my_r, 0.0, 0.0, 0.0, -K[1]),
+        (mu * (xf * sD - yf * cD) + mzN_f, mzN_r, xf * cD + yf * sD + mzF_f, xr + mzF_r, -yr,
+         -K[2]),
+    )
+    # b: -(m g) for the forces, -(sum m r_G) x g for the moments
+    rhs = (weight * g[0], weight * g[1], weight * g[2],
+           -(moment_of[1] * g[2] - moment_of[2] * g[1]), moment_of[0] * g[2],
+           -moment_of[0] * g[1])
+    return Balance(rows=rows, rhs=rhs)
 
 
-def solve_balance(A, b):
-    """The six unknowns y (n, 6); rows with a singular system come back NaN.
-
-    The force rows have unit coefficients on N_r (Z), F_r (Y) and S_r (X), so those three are
-    eliminated exactly and the moments leave a 3x3 system in (N_f, F_f, psi_n^2), solved by
-    Cramer's rule: much cheaper over a batch than one LAPACK call per state.
-    """
-    f, m = A[:, :3, :], A[:, 3:, :]
-    bf, bm = b[:, :3], b[:, 3:]
-    # columns of the rear unknowns: N_r -> index 1 (Z row), F_r -> 3 (Y row), S_r -> 4 (X row)
-    rear = {1: 2, 3: 1, 4: 0}
-    keep = (0, 2, 5)
-    reduced = [m[:, :, j] - sum(m[:, :, c] * f[:, row, j, None] for c, row in rear.items())
-               for j in keep]
-    rhs = bm - sum(m[:, :, c] * bf[:, row, None] for c, row in rear.items())
-    c0, c1, c2 = reduced
+def solve_balance(bal):
+    """(N_f, N_r, F_f, F_r, S_r, psi_n^2); rows with a singular system come back NaN."""
+    (x0, _, x2, _, _, x5), (y0, _, y2, _, _, y5), (_, _, _, _, _, z5) = bal.rows[:3]
+    (a0, a1, _, _, _, a5), (b0, b1, _, _, _, b5), (c0, c1, c2, c3, c4, c5) = bal.rows[3:]
+    rx, ry, rz, r3, r4, r5 = bal.rhs
+    # N_r = rz - N_f - z5 s, F_r = ry - y0 N_f - y2 F_f - y5 s, S_r = rx - x0 N_f - x2 F_f - x5 s
+    p0, p2, q = a0 - a1, a5 - a1 * z5, r3 - a1 * rz
+    s0, s2, t = b0 - b1, b5 - b1 * z5, r4 - b1 * rz
     with np.errstate(divide="ignore", invalid="ignore"):
-        det = dot(c0, cross(c1, c2))
-        solution = [dot(rhs, cross(c1, c2)) / det, dot(c0, cross(rhs, c2)) / det,
-                    dot(c0, cross(c1, rhs)) / det]
-    y = np.empty(b.shape)
-    for j, value in zip(keep, solution, strict=True):
-        y[:, j] = value
-    for c, row in rear.items():
-        y[:, c] = bf[:, row] - sum(f[:, row, j] * y[:, j] for j in keep)
-    y[~np.isfinite(y).all(axis=1)] = np.nan
+        det = p0 * s2 - p2 * s0
+        N_f = (q * s2 - p2 * t) / det
+        s = (p0 * t - q * s0) / det
+        rest = (c0 * N_f + c1 * (rz - N_f - z5 * s) + c3 * (ry - y0 * N_f - y5 * s)
+                + c4 * (rx - x0 * N_f - x5 * s) + c5 * s)
+        F_f = (r5 - rest) / (c2 - c3 * y2 - c4 * x2)
+    N_r = rz - N_f - z5 * s
+    F_r = ry - y0 * N_f - y2 * F_f - y5 * s
+    S_r = rx - x0 * N_f - x2 * F_f - x5 * s
+    y = [N_f, N_r, F_f, F_r, S_r, s]
+    bad = ~np.isfinite(N_f + N_r + F_f + F_r + S_r + s)
+    if bad.any():
+        y = [np.where(bad, np.nan, v) for v in y]
     return y
 
 
-def steering_torque_parts(vehicle, geom, pl, forces, s, lam_f, tf, flip_tyre_moment=False):
+def balance_residual(bal, y, weight, wheelbase):
+    """Largest residual of (3.27)-(3.33) at y: forces over m g, moments over m g p."""
+    worst = 0.0
+    for i, (row, b) in enumerate(zip(bal.rows, bal.rhs, strict=True)):
+        r = sum(a * v for a, v in zip(row, y, strict=True)) - b
+        scale = weight if i < 3 else weight * wheelbase
+        worst = np.maximum(worst, np.abs(r) / scale)
+    return worst
+
+
+def steering_torque_parts(c, geom, pl, N_f, F_f, s, lam_f, flip_tyre_moment=False):
     """The seven parts of tau (3.36)-(3.42): u_zf . M_tau, with moments taken about Q."""
-    v = vehicle.params
-    u = geom.steer_axis
-    m_f = v["m_f"]
-    N_f, F_f = forces["N_f"], forces["F_f"]
-    S_f = v["mu_f"] * N_f
-    arm_G = pl.r_Gf - pl.r_Q
-    arm_P = pl.r_Pf - pl.r_Q
-    a, b, c = wheel_moment_coefficients(lam_f, geom.beta, tf)
-    M_yf, M_zf = a * N_f, b * F_f + c * N_f
-    s_ = s[..., None]
-    # about Q instead of C: take away r_Q x (m_f a_Gf) from the front's dK/dt
-    body, spin = front_inertial_moment(pl, geom, m_f, v["I_wf"], vehicle.front_tensor())
-    inertial = s_ * (body - cross(pl.r_Q, m_f * centripetal(pl.omega, pl.r_Gf)))
-    spin = s_ * spin
-    tyre_moment = -dot(u, M_yf[..., None] * pl.e_lat + M_zf[..., None] * Z)
-    parts = {
-        "gravity": -dot(u, cross(arm_G, m_f * pl.gravity)),                 # (3.36)
-        "centripetal": dot(u, inertial),                                       # (3.37)
-        "normal": -dot(u, cross(arm_P, N_f[..., None] * Z)),                # (3.38)
-        "lateral": -dot(u, cross(arm_P, F_f[..., None] * pl.e_lat)),       # (3.39)
-        "longitudinal": -dot(u, cross(arm_P, S_f[..., None] * pl.e_lon)),  # (3.40)
-        "tyre_moment": -tyre_moment if flip_tyre_moment else tyre_moment,      # (3.41)
-        "gyroscopic": dot(u, spin),                                            # (3.42)
+    u = geom.front_axes[2]
+    m_f = c["m_f"]
+    S_f = c["mu_f"] * N_f
+    arm_G = tuple(a - b for a, b in zip(pl.r_gf, pl.r_q, strict=True))
+    arm_P = tuple(a - b for a, b in zip(pl.r_pf, pl.r_q, strict=True))
+    a, b, cz = wheel_moment_coefficients(lam_f, geom.beta, c["tyre_f"])
+    M_yf, M_zf = a * N_f, b * F_f + cz * N_f
+    cD, sD = geom.cos_Delta, geom.sin_Delta
+    e_lon, e_lat = (cD, sD, 0.0), (-sD, cD, 0.0)
+    tb = pl.tan_bank
+    body, spin = front_momentum(geom, pl, c)
+    # about Q instead of C: the front's dK/dt less r_Q x (m_f a_Gf)
+    inertial = tuple(x + y for x, y in zip(
+        _cross(arm_G, tuple(m_f * v for v in _centripetal(tb, pl.r_gf))),
+        _omega_cross(tb, body), strict=True))
+    tyre_moment = -_dot(u, tuple(M_yf * e + (M_zf if i == 2 else 0.0)
+                                 for i, e in enumerate(e_lat)))
+
+    def along_u(force):
+        return -_dot(u, _cross(arm_P, force))
+
+    return {
+        "gravity": -_dot(u, _cross(arm_G, tuple(m_f * gv for gv in pl.gravity))),   # (3.36)
+        "centripetal": s * _dot(u, inertial),                                          # (3.37)
+        "normal": along_u((0.0, 0.0, N_f)),                                            # (3.38)
+        "lateral": along_u(tuple(F_f * e for e in e_lat)),                             # (3.39)
+        "longitudinal": along_u(tuple(S_f * e for e in e_lon)),                        # (3.40)
+        "tyre_moment": -tyre_moment if flip_tyre_moment else tyre_moment,              # (3.41)
+        "gyroscopic": s * _dot(u, _omega_cross(tb, spin)),                             # (3.42)
     }
-    return parts

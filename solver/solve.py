@@ -11,19 +11,19 @@ equations at the returned state.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 
 import numpy as np
 
-from .equilibrium import G, balance_system, place, solve_balance
-from .geometry import GEOMETRIES, Geometry, steer_from_kinematic, vehicle_geometry
-from .tyre import cornering_stiffness, magic_formula, peak_force, tyre_parameters
+from .batch import kernel_constants
+from .equilibrium import TORQUE_PARTS, G, balance, place, solve_balance
+from .geometry import GEOMETRIES, Geometry, placement, steer_from_kinematic
+from .tyre import cornering_stiffness, magic_formula, peak_force
 
 EQUATIONS = ("printed", "appendix")
 TOLERANCE = 1e-9
 MAX_ITERATIONS = 60
-TORQUE_PARTS = ("gravity", "centripetal", "normal", "lateral", "longitudinal", "tyre_moment",
-                "gyroscopic")
+__all__ = ["EQUATIONS", "MAX_ITERATIONS", "TOLERANCE", "TORQUE_PARTS", "Options", "solve_states"]
 
 
 @dataclass(frozen=True)
@@ -46,36 +46,47 @@ class Options:
 
 
 class _Problem:
-    """Residuals of one input mode for the rows still iterating."""
+    """Residuals of one input mode for a set of rows (constants may be per-row arrays)."""
 
-    def __init__(self, vehicle, options, mode, fixed):
-        self.vehicle, self.options, self.mode, self.fixed = vehicle, options, mode, fixed
-        self.tf, self.tr = tyre_parameters(vehicle, "f"), tyre_parameters(vehicle, "r")
-        self.p = vehicle.params["p"]
+    def __init__(self, constants, options, mode, fixed):
+        self.c, self.options, self.mode, self.fixed = constants, options, mode, fixed
         # leading unknowns that move the configuration (the rest leave the geometry as is)
         self.n_geometric = {"roll_radius": 1, "roll_steer": 0, "speed_radius": 2}[mode]
+        if "phi" in fixed and "trig_phi" not in fixed:
+            fixed["trig_phi"] = (np.sin(fixed["phi"]), np.cos(fixed["phi"]))
+        if mode == "roll_steer" and "geom" not in fixed:      # the configuration is given
+            fixed["geom"] = placement(options.geometry, constants, fixed["phi"],
+                                      fixed["delta"], fixed["trig_phi"])
 
-    def unpack(self, x, idx):
-        f = {k: v[idx] for k, v in self.fixed.items()}
+    def take(self, rows):
+        """The same problem for some of its rows (an index array)."""
+        return _Problem(_take(self.c, rows), self.options, self.mode, _take(self.fixed, rows))
+
+    def unpack(self, x):
+        f = self.fixed
         if self.mode == "roll_radius":
-            phi, delta, radius = f["phi"], x[:, 0], f["radius"]
-        elif self.mode == "roll_steer":
-            phi, delta, radius = f["phi"], f["delta"], self.p / x[:, 0]
-        else:
-            phi, delta, radius = x[:, 0], x[:, 1], f["radius"]
-        return phi, delta, radius, x[:, -2], x[:, -1]
+            return f["phi"], x[:, 0], f["radius"], x[:, 1], x[:, 2]
+        if self.mode == "roll_steer":
+            return f["phi"], f["delta"], self.c["p"] / x[:, 0], x[:, 1], x[:, 2]
+        return x[:, 0], x[:, 1], f["radius"], x[:, 2], x[:, 3]
+
+    def geometry(self, x):
+        if self.mode == "roll_steer":
+            return self.fixed["geom"]
+        phi, delta = self.unpack(x)[:2]
+        return placement(self.options.geometry, self.c, phi, delta, self.fixed.get("trig_phi"))
 
     def predict(self, x):
         """One pass of the thesis's fixed-point scheme (linear tyres) as the starting point:
         the forces at the first guess give the slips, and the slips a new steer or radius."""
-        idx = np.arange(x.shape[0])
-        _, st = self.evaluate(x, idx)
+        _, st = self.evaluate(x, full=True)
         slips = []
-        for F, N, gamma, tyre in ((st["F_f"], st["N_f"], st["camber_f"], self.tf),
-                                  (st["F_r"], st["N_r"], st["phi"], self.tr)):
-            stiffness = cornering_stiffness(-N, tyre) / (1 + tyre["d5"] * gamma**2)
-            camber_thrust = tyre["C_phi"] / tyre["scale"] * stiffness * gamma
-            slips.append(-(F - camber_thrust) / stiffness)
+        for F, N, gamma, tyre in ((st["F_f"], st["N_f"], st["camber_f"], self.c["tyre_f"]),
+                                  (st["F_r"], st["N_r"], st["phi"], self.c["tyre_r"])):
+            with np.errstate(invalid="ignore", divide="ignore"):
+                stiffness = cornering_stiffness(-N, tyre) / (1 + tyre["d5"] * gamma**2)
+                camber_thrust = tyre["C_phi"] / tyre["scale"] * stiffness * gamma
+                slips.append(-(F - camber_thrust) / stiffness)
         lam_f, lam_r = (np.clip(np.nan_to_num(s), -0.08, 0.08) for s in slips)
         out = x.copy()
         out[:, -2], out[:, -1] = lam_f, lam_r
@@ -83,39 +94,87 @@ class _Problem:
         if self.mode == "roll_radius":      # (2.22): the kinematic steer for the new slips
             R = st["radius"]
             Delta = np.arctan2(geom.dX + R * np.sin(lam_r), R * np.cos(lam_r) - geom.dY) - lam_f
-            eps = np.radians(self.vehicle.params["epsilon_deg"])
+            eps = np.arctan2(self.c["sin_eps"], self.c["cos_eps"])
             out[:, 0] = steer_from_kinematic(st["phi"], Delta, eps)
         return out
 
-    def evaluate(self, x, idx, geom=None):
-        """Residual vector (n, m) and the state it implies (reusing `geom` when given)."""
-        phi, delta, radius, lam_f, lam_r = self.unpack(x, idx)
+    def evaluate(self, x, geom=None, full=False):
+        """Residuals (n, m) and, if `full`, the state they imply (reusing `geom` when given)."""
+        c, options = self.c, self.options
+        phi, delta, radius, lam_f, lam_r = self.unpack(x)
         if geom is None:
-            geom = vehicle_geometry(self.vehicle, phi, delta, self.options.geometry)
-        pl = place(geom, radius, lam_f, lam_r, self.options.bank)
-        A, b = balance_system(self.vehicle, geom, pl, phi, lam_f, lam_r, self.tf, self.tr)
-        y = solve_balance(A, b)
-        N_f, N_r, F_f, F_r, S_r, s = y.T
-        S_f = self.vehicle.params["mu_f"] * N_f
-        num = geom.dX * np.cos(geom.Delta + lam_f) + geom.dY * np.sin(geom.Delta + lam_f)
-        kin = num / radius - np.sin(geom.Delta + lam_f - lam_r)                   # (3.13)
-        camber_f = phi if self.options.equations == "appendix" else geom.beta
+            geom = self.geometry(x)
+        slf, clf, slr, clr = np.sin(lam_f), np.cos(lam_f), np.sin(lam_r), np.cos(lam_r)
+        pl = place(geom, radius, slr, clr, options.bank)
+        bal = balance(c, geom, pl, phi, lam_f, lam_r)
+        y = solve_balance(bal)
+        N_f, N_r, F_f, F_r, S_r, s = y
+        # (3.13) with cos and sin of (Delta + lambda_f) from their parts
+        cDl = geom.cos_Delta * clf - geom.sin_Delta * slf
+        sDl = geom.sin_Delta * clf + geom.cos_Delta * slf
+        kin = (geom.dX * cDl + geom.dY * sDl) / radius - (sDl * clr - cDl * slr)
+        camber_f = phi if options.equations == "appendix" else geom.beta
+        tf, tr = c["tyre_f"], c["tyre_r"]
         with np.errstate(invalid="ignore", divide="ignore"):
-            Ff_mf, arg_f, D_f = magic_formula(-lam_f, camber_f, -N_f, S_f, self.tf)
-            typo = (peak_force(-N_f, camber_f, self.tf) if self.options.rear_d0_typo else None)
-            Fr_mf, arg_r, D_r = magic_formula(-lam_r, phi, -N_r, S_r, self.tr, typo)
-            if self.options.tyres == "rigid":
-                res = [kin, lam_f, lam_r]
+            Ff_mf, arg_f, D_f = magic_formula(-lam_f, camber_f, -N_f, c["mu_f"] * N_f, tf)
+            typo = peak_force(-N_f, camber_f, tf) if options.rear_d0_typo else None
+            Fr_mf, arg_r, D_r = magic_formula(-lam_r, phi, -N_r, S_r, tr, typo)
+            res = np.empty((kin.shape[0], 4 if self.mode == "speed_radius" else 3))
+            res[:, 0] = kin
+            if options.tyres == "rigid":
+                res[:, 1], res[:, 2] = lam_f, lam_r
             else:
-                res = [kin, (F_f - Ff_mf) / -N_f, (F_r - Fr_mf) / -N_r]
+                res[:, 1] = (F_f - Ff_mf) / -N_f
+                res[:, 2] = (F_r - Fr_mf) / -N_r
             if self.mode == "speed_radius":
                 # relative (V as asked), down to a lateral acceleration of 1e-6 g
-                target = self.fixed["s_target"][idx]
-                res.append((s - target) / (target + 1e-6 * G / radius))
+                target = self.fixed["s_target"]
+                res[:, 3] = (s - target) / (target + 1e-6 * G / radius)
+        if not full:
+            return res, geom
         state = dict(phi=phi, delta=delta, radius=radius, lam_f=lam_f, lam_r=lam_r, geom=geom,
-                     pl=pl, A=A, b=b, y=y, N_f=N_f, N_r=N_r, F_f=F_f, F_r=F_r, S_r=S_r, S_f=S_f,
-                     s=s, camber_f=camber_f, arg_f=arg_f, arg_r=arg_r, D_f=D_f, D_r=D_r)
-        return np.stack(res, axis=-1), state
+                     pl=pl, balance=bal, y=y, N_f=N_f, N_r=N_r, F_f=F_f, F_r=F_r, S_r=S_r,
+                     S_f=c["mu_f"] * N_f, s=s, camber_f=camber_f, arg_f=arg_f, arg_r=arg_r,
+                     D_f=D_f, D_r=D_r)
+        return res, state
+
+
+def _take(mapping, rows):
+    """A dict with its per-row arrays (and tuples, dicts and geometries of them) cut to rows."""
+    def pick(value):
+        if isinstance(value, dict):
+            return _take(value, rows)
+        if isinstance(value, tuple):
+            return tuple(pick(v) for v in value)
+        if isinstance(value, Geometry):
+            return value.take(rows)
+        return value[rows] if np.ndim(value) else value
+    return {k: pick(v) for k, v in mapping.items()}
+
+
+def _solve_small(J, r):
+    """Solve J dx = r for stacked m x m systems; singular or non-finite J gives dx = -r."""
+    m = J.shape[-1]
+    if m == 3:
+        a, b, c = J[:, :, 0], J[:, :, 1], J[:, :, 2]
+        bxc = np.stack([b[:, 1] * c[:, 2] - b[:, 2] * c[:, 1], b[:, 2] * c[:, 0]
+                        - b[:, 0] * c[:, 2], b[:, 0] * c[:, 1] - b[:, 1] * c[:, 0]], axis=-1)
+        det = np.einsum("ij,ij->i", a, bxc)
+        ok = np.isfinite(det) & (np.abs(det) >= 1e-300)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            rxc = np.cross(r, c)
+            bxr = np.cross(b, r)
+            dx = np.stack([np.einsum("ij,ij->i", r, bxc), np.einsum("ij,ij->i", a, rxc),
+                           np.einsum("ij,ij->i", a, bxr)], axis=-1) / det[:, None]
+    else:
+        det = np.linalg.det(np.where(np.isfinite(J), J, 0.0))
+        ok = np.isfinite(J).all(axis=(1, 2)) & (np.abs(det) >= 1e-300)
+        dx = np.empty_like(r)
+        if ok.any():
+            dx[ok] = np.linalg.solve(J[ok], r[ok][..., None])[..., 0]
+    if not ok.all():
+        dx[~ok] = r[~ok]          # as with an identity Jacobian
+    return dx
 
 
 def _newton(problem, x0, tol, max_iter):
@@ -123,90 +182,91 @@ def _newton(problem, x0, tol, max_iter):
 
     Returns x, converged flags and iteration counts. A row whose line search fails with an
     updated Jacobian gets a fresh finite-difference one; failing with a fresh one, it stops
-    unconverged (reported as no solution).
+    unconverged (reported as no solution). Rows leave the working set once converged or
+    stopped, so the set is cut down when it has shrunk enough to pay for the copies.
     """
     n, m = x0.shape
     x = x0.copy()
     converged = np.zeros(n, bool)
     iterations = np.zeros(n, int)
-    active = np.arange(n)
+    rows = np.arange(n)
     step_limit = np.array([0.2] * (m - 2) + [0.05, 0.05])
-    r, state = problem.evaluate(x, active)
-    geom = state["geom"]
+    prob = problem
+    xa = x.copy()
+    r, geom = prob.evaluate(xa)
     norm = np.max(np.abs(r), axis=1)
-    J = np.zeros((n, m, m))
-    fresh = np.ones(n, bool)          # needs a finite-difference Jacobian
+    J = _fd_jacobian(prob, xa, r, geom)
+    fresh = np.zeros(n, bool)          # needs a new finite-difference Jacobian
+    was_fresh = np.ones(n, bool)       # the Jacobian of this iteration is a fresh one
+    alive = np.ones(n, bool)
     for _ in range(max_iter):
-        done = np.isfinite(norm) & (norm <= tol)
-        converged[active[done]] = True
-        keep = ~done & np.isfinite(norm)
-        active, r, norm, J, fresh = active[keep], r[keep], norm[keep], J[keep], fresh[keep]
-        geom = _subset(geom, keep)
-        if active.size == 0:
+        finite = np.isfinite(norm)
+        done = finite & (norm <= tol)
+        converged[rows[done & alive]] = True
+        alive &= finite & ~done
+        if not alive.any():
             break
-        iterations[active] += 1
-        xa = x[active]
+        if alive.sum() < 0.75 * alive.size:         # shrink the working set
+            keep = np.flatnonzero(alive)
+            x[rows] = xa
+            rows, xa, r, norm, J = rows[keep], xa[keep], r[keep], norm[keep], J[keep]
+            fresh, was_fresh, alive = fresh[keep], was_fresh[keep], alive[keep]
+            prob = prob.take(keep)
+        iterations[rows[alive]] += 1
+        fresh &= alive
         if fresh.any():
-            J[fresh] = _fd_jacobian(problem, xa[fresh], active[fresh], r[fresh],
-                                    _subset(geom, fresh))
-        was_fresh = fresh.copy()
-        singular = ~np.isfinite(J).all(axis=(1, 2)) | (np.abs(np.linalg.det(J)) < 1e-300)
-        J[singular] = np.eye(m)
-        dx = -np.linalg.solve(J, np.nan_to_num(r)[..., None])[..., 0]
+            idx = np.flatnonzero(fresh)
+            J[idx] = _fd_jacobian(prob.take(idx), xa[idx], r[idx], None)
+            was_fresh = fresh.copy()
+            fresh[:] = False
+        dx = -_solve_small(J, np.nan_to_num(r))
         dx /= np.maximum(np.max(np.abs(dx) / step_limit, axis=1), 1.0)[:, None]
-        t = np.ones(active.size)
-        pending = np.arange(active.size)
-        new_x, new_r, new_norm, new_geom = xa.copy(), r.copy(), norm.copy(), geom
-        for _ in range(6):
-            trial = xa[pending] + t[pending, None] * dx[pending]
-            rt, st = problem.evaluate(trial, active[pending])
+        dx[~alive] = 0.0
+        # backtracking: the full step for every row, then halves for those that need them
+        new_x, new_r, new_norm = xa + dx, r.copy(), norm.copy()
+        rt = prob.evaluate(new_x)[0]
+        nt = np.max(np.abs(rt), axis=1)
+        ok = alive & np.isfinite(nt) & (nt < norm)
+        new_r[ok], new_norm[ok] = rt[ok], nt[ok]
+        pending = np.flatnonzero(alive & ~ok)
+        new_x[pending] = xa[pending]
+        t = 1.0
+        for _ in range(5):
+            if pending.size == 0:
+                break
+            t *= 0.5
+            trial = xa[pending] + t * dx[pending]
+            rt = prob.take(pending).evaluate(trial)[0]
             nt = np.max(np.abs(rt), axis=1)
             ok = np.isfinite(nt) & (nt < norm[pending])
             accepted = pending[ok]
             new_x[accepted], new_r[accepted], new_norm[accepted] = trial[ok], rt[ok], nt[ok]
-            new_geom = _assign(new_geom, accepted, _subset(st["geom"], ok))
             pending = pending[~ok]
-            if pending.size == 0:
-                break
-            t[pending] *= 0.5
         # Broyden's update where a step was taken; a fresh Jacobian where the search failed
-        step = new_x - xa
-        moved = np.setdiff1d(np.arange(active.size), pending)
-        ds, dr = step[moved], new_r[moved] - r[moved]
+        ds, dr = new_x - xa, new_r - r
+        moved = alive.copy()
+        moved[pending] = False
         denom = np.einsum("ij,ij->i", ds, ds)
-        J[moved] += ((dr - (J[moved] @ ds[..., None])[..., 0]) / denom[:, None])[..., None] \
-            * ds[:, None, :]
-        fresh[:] = False
+        with np.errstate(divide="ignore", invalid="ignore"):
+            update = (dr - np.einsum("ijk,ik->ij", J, ds)) / denom[:, None]
+        J[moved] += update[moved][:, :, None] * ds[moved][:, None, :]
         fresh[pending] = True
         new_norm[pending[was_fresh[pending]]] = np.nan   # failed with a fresh Jacobian: stop
-        x[active] = new_x
-        r, norm, geom = new_r, new_norm, new_geom
+        was_fresh[:] = False
+        xa, r, norm = new_x, new_r, new_norm
+    x[rows] = xa
     return x, converged, iterations
 
 
-def _fd_jacobian(problem, xa, rows, r, geom, h=1e-7):
+def _fd_jacobian(problem, xa, r, geom, h=1e-7):
     m = xa.shape[1]
     J = np.empty((xa.shape[0], m, m))
     for j in range(m):
         xp = xa.copy()
         xp[:, j] += h
         reuse = geom if j >= problem.n_geometric else None
-        J[:, :, j] = (problem.evaluate(xp, rows, reuse)[0] - r) / h
+        J[:, :, j] = (problem.evaluate(xp, reuse)[0] - r) / h
     return J
-
-
-def _subset(geom, mask):
-    return Geometry(**{f.name: getattr(geom, f.name)[mask] for f in fields(Geometry)})
-
-
-def _assign(geom, rows, part):
-    """A copy of geom with `rows` replaced by the rows of `part`."""
-    out = {}
-    for f in fields(Geometry):
-        values = getattr(geom, f.name).copy()
-        values[rows] = getattr(part, f.name)
-        out[f.name] = values
-    return Geometry(**out)
 
 
 def _broadcast(**inputs):
@@ -216,35 +276,41 @@ def _broadcast(**inputs):
 
 
 def solve_states(vehicle, *, roll_deg=None, radius_m=None, steer_deg=None, speed_kmh=None,
-                 options=Options(), tol=TOLERANCE, max_iter=MAX_ITERATIONS):
-    """Solve every input combination at once; returns (shape, dict of flat arrays)."""
+                 options=Options(), tol=TOLERANCE, max_iter=MAX_ITERATIONS, constants=None):
+    """Solve every input combination at once; returns (shape, dict of flat arrays, problem).
+
+    `constants` (from solver.batch) replaces the vehicle's own; their per-row arrays must
+    already have the flat length of the broadcast inputs."""
     mode = _mode(roll_deg, radius_m, steer_deg, speed_kmh)
     shape, flat = _broadcast(roll=roll_deg, radius=radius_m, steer=steer_deg, speed=speed_kmh)
-    v = vehicle.params
-    eps = np.radians(v["epsilon_deg"])
-    fixed = {}
+    c = kernel_constants(vehicle) if constants is None else constants
+    eps = np.arctan2(c["sin_eps"], c["cos_eps"])
+    n = int(np.prod(shape))
+    zeros = np.zeros(n)
     if mode == "roll_radius":
         fixed = {"phi": np.radians(flat["roll"]), "radius": flat["radius"]}
-        delta0 = steer_from_kinematic(fixed["phi"], np.arctan(v["p"] / fixed["radius"]), eps)
-        x0 = np.stack([delta0, np.zeros_like(delta0), np.zeros_like(delta0)], axis=-1)
+        problem = _Problem(c, options, mode, fixed)
+        delta0 = steer_from_kinematic(fixed["phi"], np.arctan(c["p"] / fixed["radius"]), eps)
+        x0 = np.stack([delta0, zeros, zeros], axis=-1)
     elif mode == "roll_steer":
         fixed = {"phi": np.radians(flat["roll"]), "delta": np.radians(flat["steer"])}
-        geom = vehicle_geometry(vehicle, fixed["phi"], fixed["delta"], options.geometry)
-        curvature0 = v["p"] * np.sin(geom.Delta) / (geom.dX * np.cos(geom.Delta)
-                                                    + geom.dY * np.sin(geom.Delta))
-        x0 = np.stack([curvature0, np.zeros_like(curvature0), np.zeros_like(curvature0)], -1)
+        problem = _Problem(c, options, mode, fixed)
+        geom = problem.fixed["geom"]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            curvature0 = c["p"] * geom.sin_Delta / (geom.dX * geom.cos_Delta
+                                                    + geom.dY * geom.sin_Delta)
+        x0 = np.stack([np.broadcast_to(curvature0, (n,)), zeros, zeros], -1)
     else:
         speed = flat["speed"] / 3.6
         fixed = {"radius": flat["radius"], "s_target": (speed / flat["radius"]) ** 2}
+        problem = _Problem(c, options, mode, fixed)
         phi0 = np.arctan(speed**2 / (G * flat["radius"]))
-        delta0 = steer_from_kinematic(phi0, np.arctan(v["p"] / fixed["radius"]), eps)
-        x0 = np.stack([phi0, delta0, np.zeros_like(phi0), np.zeros_like(phi0)], axis=-1)
-    problem = _Problem(vehicle, options, mode, fixed)
+        delta0 = steer_from_kinematic(phi0, np.arctan(c["p"] / fixed["radius"]), eps)
+        x0 = np.stack([phi0, delta0, zeros, zeros], axis=-1)
     if options.tyres == "magic_formula":
         x0 = problem.predict(x0)
     x, converged, iterations = _newton(problem, x0, tol, max_iter)
-    everything = np.arange(x.shape[0])
-    r, state = problem.evaluate(x, everything)
+    r, state = problem.evaluate(x, full=True)
     state.update(residual_vector=r, converged=converged, iterations=iterations, mode=mode,
                  inputs=flat)
     return shape, state, problem

@@ -6,8 +6,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .equilibrium import G, steering_torque_parts
-from .solve import TOLERANCE, TORQUE_PARTS, Options, solve_states
+from .equilibrium import TORQUE_PARTS, G, balance_residual, steering_torque_parts
+from .solve import TOLERANCE, Options, solve_states
 
 SCALAR_FIELDS = (
     "roll_deg", "radius_m", "speed_kmh", "speed_mps", "yaw_rate", "steer_deg",
@@ -24,15 +24,6 @@ def steering_ratio(Delta, lam_f, lam_r):
     """xi = R_O / R_C (3.34) with signed slips: sin(D + lf - lr) / (cos(D + lf) tan D)."""
     with np.errstate(divide="ignore", invalid="ignore"):
         return np.sin(Delta + lam_f - lam_r) / (np.cos(Delta + lam_f) * np.tan(Delta))
-
-
-def scaled_balance_residual(vehicle, A, b, y):
-    """Largest residual of (3.27)-(3.33): forces over m g, moments over m g p."""
-    weight = (vehicle.rear.mass + vehicle.params["m_f"]) * G
-    r = np.einsum("...ij,...j->...i", A, y) - b
-    scale = np.array([1, 1, 1, 1 / vehicle.params["p"], 1 / vehicle.params["p"],
-                      1 / vehicle.params["p"]]) / weight
-    return np.max(np.abs(r * scale), axis=-1)
 
 
 def region_labels(valid, roll_deg, phi10_deg, delta, tau, xi):
@@ -94,25 +85,25 @@ def solve(vehicle, *, roll_deg=None, radius_m=None, steer_deg=None, speed_kmh=No
 
 
 def _report(vehicle, st, problem, options, tol):
-    geom, pl = st["geom"], st["pl"]
+    geom, pl, c = st["geom"], st["pl"], problem.c
     s = st["s"]
     with np.errstate(invalid="ignore"):
         yaw_n = np.sqrt(s)
-    forces = {k: st[k] for k in ("N_f", "N_r", "F_f", "F_r", "S_r")}
-    parts = steering_torque_parts(vehicle, geom, pl, forces, s, st["lam_f"], problem.tf,
+    parts = steering_torque_parts(c, geom, pl, st["N_f"], st["F_f"], s, st["lam_f"],
                                   flip_tyre_moment=options.equations == "appendix")
     torque = sum(parts[p] for p in TORQUE_PARTS)
+    weight = (c["m_r"] + c["m_f"]) * G
     residual = np.maximum.reduce([
         np.max(np.abs(st["residual_vector"]), axis=-1),
-        scaled_balance_residual(vehicle, st["A"], st["b"], st["y"]),
-        geom.contact_error / vehicle.params["p"],
+        balance_residual(st["balance"], st["y"], weight, c["p"]),
+        geom.contact_error / c["p"],
     ])
     converged = st["converged"] & np.isfinite(residual) & (residual <= tol) & (s >= 0)
     speed = yaw_n * st["radius"]
     reason = np.full(s.shape, "", dtype=object)
     checks = (
-        ("slip_rear", np.abs(st["lam_r"]) > problem.tr["lambda_max"]),
-        ("slip_front", np.abs(st["lam_f"]) > problem.tf["lambda_max"]),
+        ("slip_rear", np.abs(st["lam_r"]) > c["tyre_r"]["lambda_max"]),
+        ("slip_front", np.abs(st["lam_f"]) > c["tyre_f"]["lambda_max"]),
         ("tyre_saturated", _saturated(st, problem)),
         ("wheel_lift", ~((st["N_f"] < 0) & (st["N_r"] < 0))),
         # a negative radius is the mirror image, a left turn: the model describes right turns
@@ -123,23 +114,26 @@ def _report(vehicle, st, problem, options, tol):
         reason[flag] = name
     valid = reason == ""
     given = st["inputs"]       # report the inputs exactly as given, not via radians
+    Delta = geom.Delta
     fields = {
         "roll_deg": given["roll"] if "roll" in given else np.degrees(st["phi"]),
         "radius_m": given["radius"] if "radius" in given else st["radius"],
         "speed_kmh": speed * 3.6, "speed_mps": speed, "yaw_rate": yaw_n,
         "steer_deg": given["steer"] if "steer" in given else np.degrees(st["delta"]),
-        "kinematic_steer_deg": np.degrees(geom.Delta),
+        "kinematic_steer_deg": np.degrees(Delta),
         "front_camber_deg": np.degrees(geom.beta), "pitch_deg": np.degrees(geom.pitch),
         "slip_front_deg": np.degrees(np.abs(st["lam_f"])),
         "slip_rear_deg": np.degrees(np.abs(st["lam_r"])),
-        "steering_ratio": steering_ratio(geom.Delta, st["lam_f"], st["lam_r"]),
+        "steering_ratio": steering_ratio(Delta, st["lam_f"], st["lam_r"]),
         "steering_torque": torque, **{f"tau_{p}": parts[p] for p in TORQUE_PARTS},
         "N_f": st["N_f"], "N_r": st["N_r"], "F_f": st["F_f"], "F_r": st["F_r"],
         "S_f": st["S_f"], "S_r": st["S_r"], "valid": valid, "invalid_reason": reason,
         "converged": converged, "residual": residual, "iterations": st["iterations"],
     }
-    points = {"P_r": pl.r_Pr, "P_f": pl.r_Pf, "Q": pl.r_Q, "G_r": pl.r_Gr, "G_f": pl.r_Gf}
-    return fields, points
+    n = s.shape[0]
+    fields = {k: np.broadcast_to(v, (n,)) if np.ndim(v) == 0 or np.shape(v) != (n,) else v
+              for k, v in fields.items()}
+    return fields, pl.points()
 
 
 def _saturated(st, problem):
@@ -147,8 +141,8 @@ def _saturated(st, problem):
     if problem.options.tyres == "rigid":
         return np.zeros(st["s"].shape, bool)
     flags = []
-    for arg, D, tyre in ((st["arg_f"], st["D_f"], problem.tf), (st["arg_r"], st["D_r"],
-                                                                 problem.tr)):
+    for arg, D, tyre in ((st["arg_f"], st["D_f"], problem.c["tyre_f"]),
+                         (st["arg_r"], st["D_r"], problem.c["tyre_r"])):
         with np.errstate(invalid="ignore"):
             flags.append(~np.isfinite(D) | (tyre["C"] * np.arctan(np.abs(arg)) > np.pi / 2))
     return flags[0] | flags[1]

@@ -49,11 +49,6 @@ def pneumatic_trail(slip, tyre):
 
 
 def tyre_parameters(vehicle, wheel):
-    """The Magic-Formula and moment coefficients of one wheel ('f' or 'r')."""
-    p = vehicle.params
-    keys = ("d1", "d2", "d4", "d5", "d6", "d7", "C", "N0", "C_phi", "t0", "M1", "lambda_max")
-    tyre = {k: float(p[f"{k}_{wheel}"]) for k in keys}
-    tyre["scale"] = float(p[f"C_lambda_scale_{wheel}"])
-    tyre["f_w"] = float(p[f"f_w_{wheel}"])
-    tyre["radius"] = float(p[f"r_{wheel}"])
-    return tyre
+    """The Magic-Formula and moment coefficients of one wheel ('f' or 'r'), as floats."""
+    from .batch import tyre_constants
+    return {k: float(v) for k, v in tyre_constants(vehicle.params, wheel).items()}

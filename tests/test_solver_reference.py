@@ -29,7 +29,7 @@ reference = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(reference)
 
 FLAGS = ("converged", "valid", "invalid_reason", "region")
-INPUTS = ("roll_deg", "radius_m", "speed_kmh", "steer_deg")
+INPUTS = ("roll_deg", "radius_m", "steer_deg")     # reported exactly as given
 # a residual of 1e-9 leaves the unknowns free to about 1e-9 over the Jacobian's scale; the
 # outputs are compared relative to the largest value of the same field in the case
 RELATIVE = 2e-6
