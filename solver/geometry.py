@@ -287,8 +287,7 @@ def exact_placement(c, sp, cp, sd, cd, phi):
     dX = centre[0] - c["rho_f"] * ex * ez / k
     dY = centre[1] - c["rho_f"] * ey * ez / k
     contact_z = centre[2] + c["rho_f"] * k + c["t_f"]
-    rear_axes = tuple(_roll(sp, cp, _pitch(sm, cm, col))
-                      for col in ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0)))
+    rear_axes = ((cm, sp * sm, -cp * sm), (0.0, cp, sp), (sm, -sp * cm, cp * cm))   # Rx Ry(mu)
     return Geometry(dX=dX, dY=dY, cos_Delta=ey / k, sin_Delta=-ex / k,
                     beta=np.arcsin(np.clip(ez, -1.0, 1.0)), cos_beta=k, pitch=mu,
                     q=place(qs), g_r=place((cx, cy, cz + r_r)), g_f=place(gf),

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .equilibrium import TORQUE_PARTS, G, balance_residual, steering_torque_parts
-from .solve import TOLERANCE, Options, solve_states
+from .solve import MAX_ITERATIONS, TOLERANCE, Options, solve_states
 
 SCALAR_FIELDS = (
     "roll_deg", "radius_m", "speed_kmh", "speed_mps", "yaw_rate", "steer_deg",
@@ -70,10 +70,18 @@ def solve(vehicle, *, roll_deg=None, radius_m=None, steer_deg=None, speed_kmh=No
           bank_deg=0.0, geometry=Options.geometry, equations="printed",
           tyres="magic_formula", tol=TOLERANCE, phi10_deg=None, rear_d0_typo=False) -> States:
     """Solve steady turns for arrays of inputs (one of three input pairs)."""
+    return _solve(vehicle, roll_deg=roll_deg, radius_m=radius_m, steer_deg=steer_deg,
+                  speed_kmh=speed_kmh, bank_deg=bank_deg, geometry=geometry,
+                  equations=equations, tyres=tyres, tol=tol, phi10_deg=phi10_deg,
+                  rear_d0_typo=rear_d0_typo)
+
+
+def _solve(vehicle, *, roll_deg, radius_m, steer_deg, speed_kmh, bank_deg, geometry, equations,
+           tyres, tol, phi10_deg, rear_d0_typo, max_iter=MAX_ITERATIONS):
     options = Options(np.radians(bank_deg), geometry, equations, tyres, rear_d0_typo)
     shape, st, problem = solve_states(vehicle, roll_deg=roll_deg, radius_m=radius_m,
                                       steer_deg=steer_deg, speed_kmh=speed_kmh,
-                                      options=options, tol=tol)
+                                      options=options, tol=tol, max_iter=max_iter)
     fields, points = _report(vehicle, st, problem, options, tol)
     if phi10_deg is None:
         phi10_deg = phi10(vehicle, bank_deg=bank_deg, geometry=geometry, equations=equations,
@@ -150,6 +158,9 @@ def _saturated(st, problem):
 
 PHI10_SCAN_STEP_DEG = 0.5
 PHI10_CANDIDATES = 512      # rolls checked in one refinement solve
+# Newton iterations allowed in the scan: rows still iterating then are left undecided and solved
+# to the end only if the answer depends on them (rolls far past phi10 converge slowly)
+PHI10_SCAN_ITERATIONS = 5
 
 
 def phi10(vehicle, *, radius_m=10.0, bank_deg=0.0, geometry=Options.geometry,
@@ -162,21 +173,43 @@ def phi10(vehicle, *, radius_m=10.0, bank_deg=0.0, geometry=Options.geometry,
     grid inside that 0.5 deg bracket (spacing 0.5 / 2^k <= resolution_deg) is solved at once and
     the last valid candidate before the first invalid one is the answer: the value a bisection
     would return wherever validity is monotone in the bracket. A resolution finer than
-    0.5 / 512 deg takes one more solve per factor 512.
+    0.5 / 512 deg takes one more solve per factor 512. The scan stops rows after
+    PHI10_SCAN_ITERATIONS Newton iterations; a third solve finishes them only when a row the
+    answer depends on was still iterating (the rows that are cut are rolls far past the limit).
     """
     kwargs = dict(bank_deg=bank_deg, geometry=geometry, equations=equations, tyres=tyres,
-                  tol=tol, phi10_deg=np.inf, rear_d0_typo=rear_d0_typo)
+                  tol=tol, phi10_deg=np.inf, rear_d0_typo=rear_d0_typo, steer_deg=None,
+                  speed_kmh=None)
 
-    def validity(rolls):
-        return solve(vehicle, roll_deg=rolls, radius_m=radius_m, **kwargs).fields["valid"]
+    def validity(rolls, max_iter=MAX_ITERATIONS):
+        """Validity flags, and which rows were still iterating when max_iter ran out."""
+        f = _solve(vehicle, roll_deg=rolls, radius_m=radius_m, max_iter=max_iter,
+                   **kwargs).fields
+        return f["valid"], ~f["converged"] & (f["iterations"] >= max_iter)
 
     scan = np.arange(0.0, max_roll_deg + 1e-9, PHI10_SCAN_STEP_DEG)
     return _last_valid_roll(validity, scan, resolution_deg, max_roll_deg)
 
 
+def _decided_scan(validity, scan):
+    """Scan validity with the iteration cap, finishing the undecided rows the answer needs."""
+    valid, undecided = validity(scan, PHI10_SCAN_ITERATIONS)
+    decided_bad = ~valid & ~undecided
+    good = np.flatnonzero(valid)
+    end = scan.size
+    if good.size:
+        bad_after = np.flatnonzero(decided_bad[good[0]:])
+        end = good[0] + int(bad_after[0]) + 1 if bad_after.size else scan.size
+    need = np.flatnonzero(undecided[:end])
+    if need.size:
+        valid = valid.copy()
+        valid[need] = validity(scan[need])[0]
+    return valid
+
+
 def _last_valid_roll(validity, scan, resolution_deg, max_roll_deg):
     """The search of phi10 given a function from rolls to validity flags (one solve a call)."""
-    valid = validity(scan)
+    valid = _decided_scan(validity, scan)
     if not valid.any():
         return float("nan")
     first_good = int(np.argmax(valid))
@@ -194,7 +227,7 @@ def _last_valid_roll(validity, scan, resolution_deg, max_roll_deg):
         halvings -= k
         parts = 2**k
         candidates = lo + (hi - lo) * np.arange(1, parts) / parts
-        ok = validity(candidates)
+        ok = validity(candidates)[0]
         bad = np.flatnonzero(~ok)
         if bad.size == 0:               # the transition lies in the top sub-interval
             lo = float(candidates[-1])

@@ -27,28 +27,35 @@ def bisection(validity, scan, resolution_deg, max_roll_deg):
 @pytest.mark.parametrize("limit", [0.0, 0.3, 12.25, 12.2501, 24.4013, 24.49999, 59.9, 61.0])
 @pytest.mark.parametrize("resolution", [1e-3, 1e-5, 0.2, 0.6])
 @pytest.mark.parametrize("first_valid", [0.0, 3.2])
-def test_batched_search_equals_bisection_on_a_known_validity(limit, resolution, first_valid):
-    def validity(rolls):
+@pytest.mark.parametrize("slow_from", [0.0, 20.0, 100.0])
+def test_batched_search_equals_bisection_on_a_known_validity(limit, resolution, first_valid,
+                                                             slow_from):
+    """Rows from `slow_from` deg on are still iterating when the scan's cap is reached."""
+    def truth(rolls):
         rolls = np.asarray(rolls)
         return (rolls >= first_valid) & (rolls <= limit)
 
+    def validity(rolls, max_iter=states.MAX_ITERATIONS):
+        slow = (np.asarray(rolls) >= slow_from) & (max_iter < states.MAX_ITERATIONS)
+        return truth(rolls) & ~slow, slow
+
     scan = np.arange(0.0, 60.0 + 1e-9, 0.5)
-    want = bisection(validity, scan, resolution, 60.0)
+    want = bisection(truth, scan, resolution, 60.0)
     got = states._last_valid_roll(validity, scan, resolution, 60.0)
     assert got == want or (np.isnan(got) and np.isnan(want))
 
 
 def test_the_search_takes_at_most_two_solves(monkeypatch):
     calls = []
-    solve = states.solve
+    solve = states._solve
 
     def counting(*args, **kwargs):
         calls.append(np.size(kwargs["roll_deg"]))
         return solve(*args, **kwargs)
 
-    monkeypatch.setattr(states, "solve", counting)
+    monkeypatch.setattr(states, "_solve", counting)
     value = phi10(load_vehicle("grand_king"))
-    assert len(calls) == 2
+    assert len(calls) == 2          # no row the answer needs was still iterating in the scan
     assert 20 < value < 30
     assert calls[1] == 511          # every bisection candidate of the 0.5 deg bracket at once
 
