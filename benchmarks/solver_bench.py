@@ -91,20 +91,21 @@ def one_by_one(count=400):
     """scipy.optimize.root (hybr) on the roll-radius residuals, state by state, for scale."""
     from scipy.optimize import root
 
+    from solver.batch import kernel_constants
     from solver.geometry import steer_from_kinematic
     from solver.solve import _Problem
 
     vehicle = load_vehicle("grand_king")
+    constants = kernel_constants(vehicle)
     roll, radius = grid()
     eps = np.radians(vehicle["epsilon_deg"])
     start = time.perf_counter()
     for phi_deg, R in zip(roll.ravel()[:count], radius.ravel()[:count], strict=True):
         fixed = {"phi": np.array([np.radians(phi_deg)]), "radius": np.array([R])}
-        problem = _Problem(vehicle, Options(), "roll_radius", fixed)
-        idx = np.array([0])
+        problem = _Problem(constants, Options(), "roll_radius", fixed)
         x0 = [float(steer_from_kinematic(fixed["phi"], np.arctan(vehicle["p"] / R), eps)[0]),
               0.0, 0.0]
-        root(lambda x, p=problem, i=idx: p.evaluate(np.asarray(x)[None, :], i)[0][0], x0,
+        root(lambda x, p=problem: p.evaluate(np.asarray(x)[None, :])[0][0], x0,
              method="hybr", tol=TOLERANCE * 1e-3)
     return count / (time.perf_counter() - start)
 
