@@ -58,3 +58,161 @@ def kernel_constants(vehicle):
     v = {**vehicle.params, "m_r": rear.mass, "b_r": rear.com[0], "h_r": -rear.com[2],
          "I_xr": J[0, 0], "I_yr": J[1, 1], "I_zr": J[2, 2], "I_xzr": -J[0, 2]}
     return kernel_constants_from_params(v, (rear.com[1], -J[0, 1], -J[1, 2]))
+
+
+UNPHYSICAL = "unphysical_vehicle"
+
+
+class VehicleBatch:
+    """A base vehicle with some numeric parameters replaced by arrays (one sample per element).
+
+    The arrays broadcast together to `shape`, and that shape broadcasts against the state
+    inputs of `solve` (e.g. samples (4096, 1) against rolls (20,)). Samples that break a rule
+    of the vehicle schema or of the consistency checks are kept, marked in `reasons` (empty
+    string = physical); they are solved with the base vehicle's values in their place and every
+    state of theirs is reported invalid with the reason `unphysical_vehicle`.
+    """
+
+    def __init__(self, base, arrays, shape, reasons, constants):
+        self.base, self.arrays, self.shape = base, arrays, shape
+        self.reasons = reasons          # object array of `shape`: the rule a sample breaks
+        self.constants = constants      # kernel constants, arrays of `shape`
+
+    @property
+    def size(self):
+        return int(np.prod(self.shape))
+
+    @property
+    def physical(self):
+        return self.reasons == ""
+
+    def sample(self, i):
+        """Sample i (flat index) as a plain Vehicle (for checks and per-sample solves)."""
+        values = {k: float(np.broadcast_to(a, self.shape).ravel()[i])
+                  for k, a in self.arrays.items()}
+        return self.base.with_params(**values)
+
+    def flat_constants(self, shape):
+        """The constants with every array broadcast to the state shape and flattened."""
+        return _map_arrays(self.constants, lambda a: np.broadcast_to(a, shape).ravel())
+
+    def flat_reasons(self, shape):
+        return np.broadcast_to(self.reasons, shape).ravel()
+
+    def take(self, samples):
+        """The batch of some samples (flat indices), as a batch of shape (len(samples),)."""
+        samples = np.asarray(samples)
+        return VehicleBatch(
+            self.base, {k: np.broadcast_to(a, self.shape).ravel()[samples]
+                        for k, a in self.arrays.items()}, samples.shape,
+            self.reasons.ravel()[samples],
+            _map_arrays(self.constants, lambda a: a.ravel()[samples]))
+
+
+def _map_arrays(value, fn):
+    if isinstance(value, dict):
+        return {k: _map_arrays(v, fn) for k, v in value.items()}
+    if isinstance(value, tuple):
+        return tuple(_map_arrays(v, fn) for v in value)
+    return fn(value) if np.ndim(value) else value
+
+
+def as_batch(vehicle):
+    """A VehicleBatch (returned as is) or a plain Vehicle as a batch of shape ()."""
+    if isinstance(vehicle, VehicleBatch):
+        return vehicle
+    return VehicleBatch(vehicle, {}, (), np.array("", dtype=object), kernel_constants(vehicle))
+
+
+def vehicle_batch(base, **arrays):
+    """A batch of vehicles: the base vehicle with each named parameter replaced by an array.
+
+    Every key must be a numeric parameter of the base vehicle (tyre keys included). Samples
+    are checked with the vehicle schema's bounds and the cross-key rules of solver.vehicle
+    (crown radius, inertia tensors, rider below the rear mass), elementwise.
+    """
+    unknown = [k for k in arrays if k not in base.params or isinstance(base.params[k], str)
+               or isinstance(base.params[k], bool)]
+    if unknown:
+        raise ValueError(f"vehicle_batch: {unknown[0]!r} is not a numeric parameter of "
+                         f"{base.name}")
+    values = {k: np.asarray(v, dtype=float) for k, v in arrays.items()}
+    shape = np.broadcast_shapes(*(a.shape for a in values.values())) if values else ()
+    params = {**base.params, **{k: np.broadcast_to(a, shape) for k, a in values.items()}}
+    reasons = np.full(shape, "", dtype=object)
+    for rule, bad in sample_problems(params, shape):
+        reasons[bad & (reasons == "")] = rule
+    physical = reasons == ""
+    # unphysical samples are solved with the base values (then marked), so nothing downstream
+    # sees a negative mass or a non-finite length
+    solved = {k: (np.where(physical, a, base.params[k]) if k in values else a)
+              for k, a in params.items()}
+    # what the flat keys cannot hold (an edited rear body's y offset and products) stays the
+    # base vehicle's; the flat rear keys follow an edited body exactly (Vehicle.with_rear)
+    rear = base.rear
+    J = rear.inertia_array
+    constants = kernel_constants_from_params(solved, (rear.com[1], -J[0, 1], -J[1, 2]))
+    constants = _map_arrays(constants, lambda a: np.broadcast_to(a, shape))
+    return VehicleBatch(base, values, shape, reasons, constants)
+
+
+def _schema_bounds():
+    from .vehicle import _schema
+    schema = _schema()
+    bounds = {}
+    for key, prop in schema["properties"].items():
+        ref = prop.get("$ref", "")
+        if ref.startswith("#/$defs/"):
+            prop = {**schema["$defs"][ref.split("/")[-1]], **prop}
+        bounds[key] = {k: prop[k] for k in ("minimum", "maximum", "exclusiveMinimum",
+                                            "exclusiveMaximum") if k in prop}
+    return bounds
+
+
+def sample_problems(params, shape):
+    """(rule, mask of the samples breaking it) for every rule of solver.vehicle, elementwise."""
+    out = []
+    for key, rule in _schema_bounds().items():
+        if key not in params or np.ndim(params[key]) == 0:
+            continue
+        a = params[key]
+        bad = ~np.isfinite(a)
+        if "minimum" in rule:
+            bad |= a < rule["minimum"]
+        if "exclusiveMinimum" in rule:
+            bad |= a <= rule["exclusiveMinimum"]
+        if "maximum" in rule:
+            bad |= a > rule["maximum"]
+        if "exclusiveMaximum" in rule:
+            bad |= a >= rule["exclusiveMaximum"]
+        out.append((f"{key} out of the schema's range", np.broadcast_to(bad, shape)))
+    for wheel in ("f", "r"):
+        bad = np.asarray(params[f"rho_{wheel}"] > params[f"r_{wheel}"])
+        out.append((f"rho_{wheel} > r_{wheel}", np.broadcast_to(bad, shape)))
+    skip_triangle = bool(params.get("accept_triangle_violation", False))
+    for label, keys in (("front", ("I_xf", "I_yf", "I_zf", "I_xzf")),
+                        ("rear", ("I_xr", "I_yr", "I_zr", "I_xzr"))):
+        if not any(np.ndim(params[k]) for k in keys):
+            continue
+        bad = ~tensor_is_physical(*(np.broadcast_to(params[k], shape) for k in keys),
+                                  triangle=not skip_triangle)
+        out.append((f"{label} inertia not physical", bad))
+    if "m_b" in params:
+        bad = np.asarray(params["m_b"] >= params["m_r"])
+        out.append(("m_b >= m_r", np.broadcast_to(bad, shape)))
+    return out
+
+
+def tensor_is_physical(ixx, iyy, izz, pxz, triangle=True, tol=1e-9):
+    """Positive definite and (optionally) the triangle inequality of the principal moments,
+    as solver.bodies.physical_problems, for arrays of tensors with one product of inertia."""
+    J = np.zeros(np.shape(ixx) + (3, 3))
+    J[..., 0, 0], J[..., 1, 1], J[..., 2, 2] = ixx, iyy, izz
+    J[..., 0, 2] = J[..., 2, 0] = -pxz
+    finite = np.isfinite(J).all(axis=(-1, -2))
+    moments = np.linalg.eigvalsh(np.where(finite[..., None, None], J, np.eye(3)))
+    a, b, c = moments[..., 0], moments[..., 1], moments[..., 2]
+    ok = finite & (a > tol)
+    if triangle:
+        ok &= ~(a + b < c - tol * np.maximum(c, 1.0))
+    return ok

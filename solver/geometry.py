@@ -254,9 +254,11 @@ def exact_pitch_angle(c, sp, cp, front):
     sm, cm = np.zeros_like(mu), np.ones_like(mu)
     for _ in range(PITCH_ITERATIONS):
         z, dz = _front_height(c, sp, cp, front, sm, cm)
-        if np.all(np.abs(z) < PITCH_TOL):
+        off = ~(np.abs(z) < PITCH_TOL)
+        if not off.any():
             break
-        mu = mu - z / dz
+        # rows on the ground stay put, so a row's pitch does not depend on its batch
+        mu = np.where(off, mu - z / dz, mu)
         sm, cm = np.sin(mu), np.cos(mu)
     return mu, sm, cm
 

@@ -6,6 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .batch import UNPHYSICAL, as_batch
 from .equilibrium import TORQUE_PARTS, G, balance_residual, steering_torque_parts
 from .solve import MAX_ITERATIONS, TOLERANCE, Options, solve_states
 
@@ -16,7 +17,7 @@ SCALAR_FIELDS = (
     "N_f", "N_r", "F_f", "F_r", "S_f", "S_r", "valid", "invalid_reason", "converged",
     "residual", "iterations", "region",
 )
-REASONS = ("no_solution", "left_turn", "wheel_lift", "tyre_saturated", "slip_front",
+REASONS = (UNPHYSICAL, "no_solution", "left_turn", "wheel_lift", "tyre_saturated", "slip_front",
            "slip_rear")
 
 
@@ -69,7 +70,13 @@ class States:
 def solve(vehicle, *, roll_deg=None, radius_m=None, steer_deg=None, speed_kmh=None,
           bank_deg=0.0, geometry=Options.geometry, equations="printed",
           tyres="magic_formula", tol=TOLERANCE, phi10_deg=None, rear_d0_typo=False) -> States:
-    """Solve steady turns for arrays of inputs (one of three input pairs)."""
+    """Solve steady turns for arrays of inputs (one of three input pairs).
+
+    `vehicle` is a Vehicle or a solver.batch.VehicleBatch, whose parameter arrays broadcast
+    against the inputs like one more input (every state of an unphysical sample is invalid,
+    reason `unphysical_vehicle`). `phi10_deg` (scalar, or one value per sample) skips the phi10
+    search that the region labels need.
+    """
     return _solve(vehicle, roll_deg=roll_deg, radius_m=radius_m, steer_deg=steer_deg,
                   speed_kmh=speed_kmh, bank_deg=bank_deg, geometry=geometry,
                   equations=equations, tyres=tyres, tol=tol, phi10_deg=phi10_deg,
@@ -79,20 +86,36 @@ def solve(vehicle, *, roll_deg=None, radius_m=None, steer_deg=None, speed_kmh=No
 def _solve(vehicle, *, roll_deg, radius_m, steer_deg, speed_kmh, bank_deg, geometry, equations,
            tyres, tol, phi10_deg, rear_d0_typo, max_iter=MAX_ITERATIONS):
     options = Options(np.radians(bank_deg), geometry, equations, tyres, rear_d0_typo)
-    shape, st, problem = solve_states(vehicle, roll_deg=roll_deg, radius_m=radius_m,
-                                      steer_deg=steer_deg, speed_kmh=speed_kmh,
-                                      options=options, tol=tol, max_iter=max_iter)
-    fields, points = _report(vehicle, st, problem, options, tol)
+    batch = as_batch(vehicle)
+    inputs = dict(roll_deg=roll_deg, radius_m=radius_m, steer_deg=steer_deg,
+                  speed_kmh=speed_kmh)
+    constants = batch.constants
+    if batch.shape != ():
+        shape = np.broadcast_shapes(batch.shape, *(np.shape(v) for v in inputs.values()
+                                                   if v is not None))
+        inputs = {k: None if v is None else np.broadcast_to(np.asarray(v, dtype=float), shape)
+                  for k, v in inputs.items()}
+        constants = batch.flat_constants(shape)
+    shape, st, problem = solve_states(batch.base, **inputs, options=options, tol=tol,
+                                      max_iter=max_iter, constants=constants)
+    fields, points = _report(st, problem, options, tol)
+    if batch.shape != ():
+        unphysical = batch.flat_reasons(shape) != ""
+        fields["invalid_reason"][unphysical] = UNPHYSICAL
+        fields["valid"] = fields["valid"] & ~unphysical
     if phi10_deg is None:
-        phi10_deg = phi10(vehicle, bank_deg=bank_deg, geometry=geometry, equations=equations,
+        phi10_deg = phi10(batch, bank_deg=bank_deg, geometry=geometry, equations=equations,
                           tyres=tyres, tol=tol, rear_d0_typo=rear_d0_typo)
+    phi10_deg = np.broadcast_to(phi10_deg, batch.shape)
+    if batch.shape != ():
+        phi10_deg = np.broadcast_to(phi10_deg, shape).ravel()
     fields["region"] = region_labels(fields["valid"], fields["roll_deg"], phi10_deg,
                                      fields["steer_deg"], fields["steering_torque"],
                                      fields["steering_ratio"])
     return States(shape=shape, fields=fields, points=points)
 
 
-def _report(vehicle, st, problem, options, tol):
+def _report(st, problem, options, tol):
     geom, pl, c = st["geom"], st["pl"], problem.c
     s = st["s"]
     with np.errstate(invalid="ignore"):
@@ -168,70 +191,86 @@ def phi10(vehicle, *, radius_m=10.0, bank_deg=0.0, geometry=Options.geometry,
           resolution_deg=1e-3, rear_d0_typo=False):
     """The largest valid roll at R_c = 10 m (deg): the phi10 line of the characteristic chart.
 
-    Two batched solves: a scan every 0.5 deg finds the first invalid roll after the first valid
-    one (a rider leaning out cannot hold small rolls), then every candidate of the bisection
-    grid inside that 0.5 deg bracket (spacing 0.5 / 2^k <= resolution_deg) is solved at once and
-    the last valid candidate before the first invalid one is the answer: the value a bisection
-    would return wherever validity is monotone in the bracket. A resolution finer than
-    0.5 / 512 deg takes one more solve per factor 512. The scan stops rows after
-    PHI10_SCAN_ITERATIONS Newton iterations; a third solve finishes them only when a row the
-    answer depends on was still iterating (the rows that are cut are rolls far past the limit).
+    For a VehicleBatch, an array of the batch's shape (NaN for unphysical samples), found for
+    every sample at once. Two batched solves: a scan every 0.5 deg finds the first invalid roll
+    after the first valid one (a rider leaning out cannot hold small rolls), then every
+    candidate of the bisection grid inside that 0.5 deg bracket (spacing 0.5 / 2^k <=
+    resolution_deg) is solved at once and the last valid candidate before the first invalid one
+    is the answer: the value a bisection would return wherever validity is monotone in the
+    bracket. A resolution finer than 0.5 / 512 deg takes one more solve per factor 512. The scan
+    stops rows after PHI10_SCAN_ITERATIONS Newton iterations; one more solve finishes them only
+    when a row the answer depends on was still iterating (the rows cut are rolls far past the
+    limit, which converge slowly).
     """
+    batch = as_batch(vehicle)
     kwargs = dict(bank_deg=bank_deg, geometry=geometry, equations=equations, tyres=tyres,
                   tol=tol, phi10_deg=np.inf, rear_d0_typo=rear_d0_typo, steer_deg=None,
                   speed_kmh=None)
 
-    def validity(rolls, max_iter=MAX_ITERATIONS):
-        """Validity flags, and which rows were still iterating when max_iter ran out."""
-        f = _solve(vehicle, roll_deg=rolls, radius_m=radius_m, max_iter=max_iter,
-                   **kwargs).fields
+    def validity(samples, rolls, max_iter=MAX_ITERATIONS):
+        """Validity of (sample, roll) pairs, and which were still iterating at max_iter."""
+        part = batch.take(samples) if batch.shape != () else batch
+        f = _solve(part, roll_deg=rolls, radius_m=radius_m, max_iter=max_iter, **kwargs).fields
         return f["valid"], ~f["converged"] & (f["iterations"] >= max_iter)
 
     scan = np.arange(0.0, max_roll_deg + 1e-9, PHI10_SCAN_STEP_DEG)
-    return _last_valid_roll(validity, scan, resolution_deg, max_roll_deg)
-
-
-def _decided_scan(validity, scan):
-    """Scan validity with the iteration cap, finishing the undecided rows the answer needs."""
-    valid, undecided = validity(scan, PHI10_SCAN_ITERATIONS)
-    decided_bad = ~valid & ~undecided
-    good = np.flatnonzero(valid)
-    end = scan.size
-    if good.size:
-        bad_after = np.flatnonzero(decided_bad[good[0]:])
-        end = good[0] + int(bad_after[0]) + 1 if bad_after.size else scan.size
-    need = np.flatnonzero(undecided[:end])
-    if need.size:
-        valid = valid.copy()
-        valid[need] = validity(scan[need])[0]
-    return valid
+    found = _last_valid_rolls(validity, max(batch.size, 1), scan, resolution_deg, max_roll_deg)
+    if batch.shape == ():
+        return float(found[0])
+    return np.where(batch.physical.ravel(), found, np.nan).reshape(batch.shape)
 
 
 def _last_valid_roll(validity, scan, resolution_deg, max_roll_deg):
-    """The search of phi10 given a function from rolls to validity flags (one solve a call)."""
-    valid = _decided_scan(validity, scan)
-    if not valid.any():
-        return float("nan")
-    first_good = int(np.argmax(valid))
-    later_bad = np.flatnonzero(~valid[first_good:])
-    if later_bad.size == 0:
-        return float(max_roll_deg)
-    first_bad = first_good + int(later_bad[0])
-    lo, hi = float(scan[first_bad - 1]), float(scan[first_bad])
+    """The search for one vehicle, with `validity(rolls, max_iter)` (tests use this form)."""
+    def rows(samples, rolls, max_iter=MAX_ITERATIONS):
+        return validity(rolls, max_iter)
+    return float(_last_valid_rolls(rows, 1, scan, resolution_deg, max_roll_deg)[0])
+
+
+def _last_valid_rolls(validity, count, scan, resolution_deg, max_roll_deg):
+    """The search for `count` samples at once; `validity(samples, rolls, max_iter)` solves
+    (sample, roll) pairs given as two flat arrays."""
+    k = scan.size
+    samples = np.repeat(np.arange(count), k)
+    valid, undecided = validity(samples, np.tile(scan, count), PHI10_SCAN_ITERATIONS)
+    valid, undecided = valid.reshape(count, k), undecided.reshape(count, k)
+    index = np.arange(k)
+    any_good = valid.any(axis=1)
+    first_good = np.argmax(valid, axis=1)
+    bad_after = ~valid & ~undecided & (index >= first_good[:, None]) & any_good[:, None]
+    end = np.where(bad_after.any(axis=1), np.argmax(bad_after, axis=1) + 1, k)
+    need = undecided & (index < end[:, None])
+    if need.any():                      # finish the rows the answer depends on
+        who, at = np.nonzero(need)
+        valid = valid.copy()
+        valid[who, at] = validity(who, scan[at])[0]
+        any_good = valid.any(axis=1)
+        first_good = np.argmax(valid, axis=1)
+    after = ~valid & (index >= first_good[:, None])
+    has_bad = after.any(axis=1)
+    first_bad = np.argmax(after, axis=1)
+    out = np.where(any_good, float(max_roll_deg), np.nan)
+    open_ = np.flatnonzero(any_good & has_bad)
+    lo, hi = scan[first_bad[open_] - 1], scan[first_bad[open_]]
     halvings = 0                        # the bisection grid: (hi - lo) / 2^halvings
-    while (hi - lo) / 2.0**halvings > resolution_deg:
+    while PHI10_SCAN_STEP_DEG / 2.0**halvings > resolution_deg:
         halvings += 1
     per_pass = int(np.log2(PHI10_CANDIDATES))
-    while halvings > 0:
-        k = min(halvings, per_pass)
-        halvings -= k
-        parts = 2**k
-        candidates = lo + (hi - lo) * np.arange(1, parts) / parts
-        ok = validity(candidates)[0]
-        bad = np.flatnonzero(~ok)
-        if bad.size == 0:               # the transition lies in the top sub-interval
-            lo = float(candidates[-1])
-        else:
-            lo, hi = (float(candidates[bad[0] - 1]) if bad[0] > 0 else lo,
-                      float(candidates[bad[0]]))
-    return float(lo)
+    while halvings > 0 and open_.size:
+        step = min(halvings, per_pass)
+        halvings -= step
+        parts = 2**step
+        frac = np.arange(1, parts) / parts
+        candidates = lo[:, None] + (hi - lo)[:, None] * frac
+        ok = validity(np.repeat(open_, parts - 1), candidates.ravel())[0]
+        bad = ~ok.reshape(open_.size, parts - 1)
+        any_bad = bad.any(axis=1)
+        first = np.argmax(bad, axis=1)
+        rows = np.arange(open_.size)
+        # no invalid candidate: the transition lies in the top sub-interval
+        new_lo = np.where(any_bad, np.where(first > 0, candidates[rows, first - 1], lo),
+                          candidates[:, -1])
+        hi = np.where(any_bad, candidates[rows, first], hi)
+        lo = new_lo
+    out[open_] = lo
+    return out

@@ -1,0 +1,80 @@
+"""A batch of vehicles in one solve equals the vehicles solved one by one (issue 9 section 1)."""
+
+import numpy as np
+import pytest
+
+from solver import SCALAR_FIELDS, load_vehicle, phi10, solve
+from solver.batch import UNPHYSICAL, tensor_is_physical, vehicle_batch
+from solver.bodies import make_body, physical_problems, tensor_from_products
+
+VARIED = ("m_f", "m_r", "p", "epsilon_deg", "a_n", "r_f", "r_r", "rho_r", "b_r", "h_r", "I_xr",
+          "I_zr", "I_xzr", "I_xf", "I_wf", "e_f", "l_z", "h_q", "N0_f", "N0_r", "d1_r",
+          "C_lambda_scale_f", "mu_f", "t0_f", "M1_r")
+SAMPLES = 50
+
+
+@pytest.fixture(scope="module")
+def samples():
+    base = load_vehicle("grand_king")
+    rng = np.random.default_rng(20261213)
+    values = {k: base[k] * rng.uniform(0.85, 1.15, SAMPLES) for k in VARIED}
+    values["m_f"][7] = -3.0                       # unphysical: negative mass
+    values["rho_r"][11] = values["r_r"][11] + 0.01  # unphysical: negative crown radius
+    return base, values
+
+
+def _one(base, values, i):
+    return base.with_params(**{k: float(v[i]) for k, v in values.items()})
+
+
+@pytest.mark.parametrize("geometry", ["exact", "thesis"])
+def test_batched_solve_equals_per_vehicle_solves(samples, geometry):
+    base, values = samples
+    batch = vehicle_batch(base, **{k: v[:, None] for k, v in values.items()})
+    rolls = np.array([3.0, 12.0, 21.0, 27.0])
+    states = solve(batch, roll_deg=rolls, radius_m=25.0, geometry=geometry)
+    assert states.shape == (SAMPLES, rolls.size)
+    f10 = phi10(batch, geometry=geometry)
+    assert f10.shape == (SAMPLES, 1)
+    physical = batch.physical.ravel()
+    assert not physical[7] and not physical[11] and physical.sum() >= 30
+    for i in range(SAMPLES):
+        if not physical[i]:
+            assert (states["invalid_reason"][i] == UNPHYSICAL).all()
+            assert not states["valid"][i].any() and np.isnan(f10[i, 0])
+            continue
+        one = solve(_one(base, values, i), roll_deg=rolls, radius_m=25.0, geometry=geometry)
+        for key in SCALAR_FIELDS:
+            got, want = states[key][i], one[key]
+            if got.dtype.kind in "fc":
+                np.testing.assert_allclose(got, want, rtol=1e-12, atol=1e-12,
+                                           err_msg=f"sample {i} {key}")
+            else:
+                assert list(got) == list(want), (i, key)
+        assert f10[i, 0] == phi10(_one(base, values, i), geometry=geometry)
+
+
+def test_unphysical_samples_are_marked_not_raised():
+    base = load_vehicle("gtr")
+    batch = vehicle_batch(base, I_zr=np.array([base["I_zr"], 200.0, -1.0, np.nan]),
+                          epsilon_deg=np.array([base["epsilon_deg"], 20.0, 20.0, 95.0]))
+    assert list(batch.physical) == [True, False, False, False]
+    assert "rear inertia" in batch.reasons[1] and "range" in batch.reasons[3]
+    states = solve(batch, roll_deg=10.0, radius_m=40.0)
+    assert states["valid"][0] and not states["valid"][1:].any()
+    assert list(states["invalid_reason"][1:]) == [UNPHYSICAL] * 3
+
+
+def test_a_batch_key_must_be_a_numeric_parameter():
+    with pytest.raises(ValueError, match="name"):
+        vehicle_batch(load_vehicle("gtr"), name=np.array([1.0]))
+
+
+def test_vectorised_tensor_check_agrees_with_the_body_check():
+    rng = np.random.default_rng(3)
+    moments = rng.uniform(0.1, 30.0, (400, 3))
+    products = rng.uniform(-8.0, 8.0, 400)
+    flags = tensor_is_physical(moments[:, 0], moments[:, 1], moments[:, 2], products)
+    for (ixx, iyy, izz), pxz, flag in zip(moments, products, flags, strict=True):
+        body = make_body(1.0, 0, 0, 1.0, tensor_from_products(ixx, iyy, izz, pxz=pxz))
+        assert flag == (not physical_problems(body))
