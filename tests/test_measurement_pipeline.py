@@ -111,16 +111,6 @@ def write_synthetic(workdir, vehicle_id, name, radius, speeds, seed):
     return path
 
 
-def targets(vehicles_tests):
-    out = []
-    for v, tests in vehicles_tests.items():
-        out += [f"results/calibrated/{v}.yaml", f"results/calibrated/{v}.fit.json"]
-        for t in tests:
-            out += [f"results/measurements/{v}/{t}.csv",
-                    f"results/measurements/{v}/calibrated/{t}.csv"]
-    return out
-
-
 def planned(workdir, target_files):
     proc = snakemake(workdir, "-n", targets=target_files)
     assert proc.returncode == 0, proc.stdout + proc.stderr
@@ -138,8 +128,7 @@ def measured_run(tmp_path_factory):
     workdir = make_workdir(tmp_path_factory.mktemp("measured"))
     write_synthetic(workdir, "grand_king", "synthetic_circle_20m", 20.0, [18, 22, 26, 30], 1)
     write_synthetic(workdir, "grand_king", "synthetic_circle_50m", 50.0, [30, 40, 50, 60], 2)
-    files = targets({"grand_king": ["synthetic_circle_20m", "synthetic_circle_50m"]})
-    proc = snakemake(workdir, targets=files)
+    proc = snakemake(workdir, targets=[])          # the default target: everything + report
     assert proc.returncode == 0, proc.stdout + proc.stderr
     return workdir
 
@@ -155,6 +144,19 @@ def test_measurement_jobs_write_overlays_and_a_loadable_calibrated_vehicle(measu
               ).read_text().splitlines()[0].split(",")
     for out in ("roll_deg", "steer_deg", "steering_torque_Nm"):
         assert {f"measured_{out}", f"predicted_{out}", f"residual_{out}"} <= set(header)
+    html = (measured_run / "reports/report.html").read_text(encoding="utf-8")
+    assert "Model against measurement" in html
+    assert html.count("SYNTHETIC") >= 4     # each test's figure and table, and the calibration
+    assert "Calibrated parameters of Kymco Grand King 125" in html
+
+
+def test_no_measurement_files_no_chapter():
+    import measurement_report
+    import render_report
+    empty = measurement_report.chapter(Path("/nonexistent"), lambda rel: rel)
+    assert empty == {"tests": [], "fits": [], "synthetic": False}
+    chapter = render_report.environment().get_template("chapters/12_measurement.html.j2")
+    assert chapter.render(measurement=empty).strip() == ""
 
 
 @pytest.mark.slow
@@ -163,10 +165,9 @@ def test_adding_one_file_reruns_only_that_vehicles_measurement_jobs(measured_run
     workdir = tmp_path / "run"
     shutil.copytree(measured_run, workdir, symlinks=False)
     write_synthetic(workdir, "gtr", "synthetic_circle_30m", 30.0, [20, 25, 30, 35, 40], 3)
-    files = targets({"grand_king": ["synthetic_circle_20m", "synthetic_circle_50m"],
-                     "gtr": ["synthetic_circle_30m"]})
-    assert planned(workdir, files) == {"measurement_overlay:gtr", "measurement_calibrate:gtr",
-                                       "measurement_overlay_calibrated:gtr"}
+    assert planned(workdir, []) == {"measurement_overlay:gtr", "measurement_calibrate:gtr",
+                                    "measurement_overlay_calibrated:gtr",
+                                    "measurement_figure:gtr", "report"}
 
 
 @pytest.mark.slow

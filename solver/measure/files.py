@@ -54,6 +54,11 @@ RADIANS_LIMIT = 1.6
 RADIANS_IMPLIED_DEG = 10.0
 
 
+def is_synthetic(test_name) -> bool:
+    """Synthetic data are named so (the project ships no invented measurements)."""
+    return "synthetic" in str(test_name).lower()
+
+
 @dataclass(frozen=True)
 class Measurement:
     """One checked test file."""
@@ -72,8 +77,7 @@ class Measurement:
 
     @property
     def synthetic(self) -> bool:
-        """Synthetic data are named so (SPEC: no invented data passes as measured)."""
-        return "synthetic" in self.test.lower()
+        return is_synthetic(self.test)
 
     def sd(self, output):
         """The stated standard deviation of an output per row, or None."""

@@ -10,6 +10,7 @@ if str(ROOT / "workflow" / "scripts") not in _msys.path:
 import measurement_plan as _mp  # noqa: E402
 
 from solver.errors import InputError as _InputError  # noqa: E402
+from solver.measure.files import is_synthetic as _is_synthetic  # noqa: E402
 
 MEASUREMENTS_DIR = config["measurements_dir"]
 CALIBRATION = config["calibration"]
@@ -24,6 +25,7 @@ MEASURE_CODE = [
     "workflow/scripts/measurement_overlay.py",
     "workflow/scripts/measurement_calibrate.py",
 ]
+FIGURE_CODE_MEASURE = ["matplotlibrc", "workflow/scripts/measurement_figures.py"]
 MEASURE_OPTIONS = {"geometry": GEOMETRY, "equations": EQUATIONS}
 MEASUREMENT_OUTPUTS = {
     "overlays": [f"results/measurements/{t['vehicle']}/{t['test']}.csv"
@@ -34,7 +36,13 @@ MEASUREMENT_OUTPUTS = {
        for t in MEASUREMENTS["tests"]],
     "calibrated": [f"results/calibrated/{v}.yaml" for v in MEASUREMENTS["vehicles"]],
     "fits": [f"results/calibrated/{v}.fit.json" for v in MEASUREMENTS["vehicles"]],
+    "figures": [f"results/figures/measurements/{t['vehicle']}/{t['test']}.png"
+                for t in MEASUREMENTS["tests"]],
 }
+# what the report chapter reads (workflow/scripts/measurement_report.py)
+MEASUREMENT_REPORT_INPUTS = (MEASUREMENT_OUTPUTS["stats"] + MEASUREMENT_OUTPUTS["fits"]
+                             + MEASUREMENT_OUTPUTS["figures"]
+                             + ["workflow/scripts/measurement_report.py"])
 MEASUREMENT_TARGETS = [f for files in MEASUREMENT_OUTPUTS.values() for f in files]
 
 
@@ -105,3 +113,25 @@ use rule measurement_overlay as measurement_overlay_calibrated with:
         stats="results/measurements/{mvehicle}/calibrated/{mtest}.stats.json",
     log:
         "results/logs/measurement_overlay/{mvehicle}/calibrated/{mtest}.log",
+
+
+rule measurement_figure:
+    input:
+        default="results/measurements/{mvehicle}/{mtest}.csv",
+        calibrated="results/measurements/{mvehicle}/calibrated/{mtest}.csv",
+        code=FIGURE_CODE_MEASURE,
+    output:
+        figure="results/figures/measurements/{mvehicle}/{mtest}.png",
+    params:
+        title=lambda w: f"{vname(w.mvehicle)}: {w.mtest}",
+        synthetic=lambda w: _is_synthetic(w.mtest),
+    conda:
+        ENV
+    log:
+        "results/logs/measurement_figure/{mvehicle}/{mtest}.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    script:
+        "../scripts/measurement_figures.py"
