@@ -14,8 +14,8 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/maps.smk"
 include: "workflow/rules/studies.smk"
 include: "workflow/rules/diagnostics.smk"
-include: "workflow/rules/report.smk"
 include: "workflow/rules/measurements.smk"
+include: "workflow/rules/report.smk"
 
 
 rule all:

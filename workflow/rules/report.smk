@@ -113,6 +113,7 @@ rule report:
         config=REPORT_CONFIG,
         vehicles=list(VEHICLE_FILES.values()),
         code=REPORT_CODE,
+        measurements=MEASUREMENT_REPORT_INPUTS,
     output:
         report("reports/report.html", caption="../../reports/captions/report.rst",
                category="Report"),

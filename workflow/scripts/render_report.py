@@ -24,6 +24,7 @@ if str(ROOT) not in sys.path:
     sys.path.append(str(ROOT))  # the solver package, for the tyre defaults of each vehicle
 
 import report_context as rctx  # noqa: E402, I001
+import measurement_report as mrep  # noqa: E402
 TEMPLATES = ROOT / "reports" / "templates"
 NOTES = ROOT / "reports" / "validation_notes.yaml"
 DEFAULT_COMMAND = "snakemake --cores 2"
@@ -196,6 +197,7 @@ def build(results: Path, config_file: Path, vehicles_dir: Path,
         "posture": c.posture(), "camber": c.camber(), "torque": c.torque(),
         "validation": c.validation(), "model": c.model(), "appendix": c.appendix(),
         "manifest": c.manifest,
+        "measurement": mrep.chapter(results, c.fig, {v["id"]: v["label"] for v in c.manifest}),
     }
     data["findings"] = findings(data)
     env = environment()
