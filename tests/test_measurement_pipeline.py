@@ -182,3 +182,20 @@ def test_a_bad_file_stops_snakemake_before_any_job(tmp_path):
     assert lines == ["Error: config/measurements/gtr/test1.csv: line 2, column 'radius_m': "
                      "value 'thirty' is not a number; expected a number in m"]
     assert "rule " not in proc.stdout and not (workdir / "results").exists()
+
+
+def test_a_vehicle_without_inertias_is_planned_and_its_estimates_noted(tmp_path):
+    from solver.estimates import ESTIMABLE
+    from workflow.lib.plan import build_plan
+    repo = Path(__file__).resolve().parents[1]
+    for vid in ("grand_king", "gtr"):
+        (tmp_path / f"{vid}.yaml").write_text((repo / VEHICLES[vid]).read_text())
+    data = yaml.safe_load((repo / VEHICLES["gtr"]).read_text())
+    partial = {k: v for k, v in data.items() if k not in ESTIMABLE}
+    partial["name"] = "Partial GTR"
+    (tmp_path / "partial.yaml").write_text(yaml.safe_dump(partial))
+    config = yaml.safe_load((repo / "config/test/tiny.yaml").read_text())
+    the_plan = build_plan(config, tmp_path, config_file="tiny.yaml")
+    notes = " ".join(the_plan.variants["partial"].notes)
+    assert "estimated" in notes and "I_xr" in notes
+    assert "partial-empty" in the_plan.variants      # the rider comes off estimated inertias

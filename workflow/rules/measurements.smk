@@ -10,7 +10,6 @@ if str(ROOT / "workflow" / "scripts") not in _msys.path:
 import measurement_plan as _mp  # noqa: E402
 
 from solver.errors import InputError as _InputError  # noqa: E402
-from solver.measure.files import is_synthetic as _is_synthetic  # noqa: E402
 
 MEASUREMENTS_DIR = config["measurements_dir"]
 CALIBRATION = config["calibration"]
@@ -21,7 +20,6 @@ except _InputError as _exc:
 for _warning in MEASUREMENTS["warnings"]:
     print(f"Warning: {_warning}", file=_msys.stderr)
 MEASURE_CODE = [
-    "workflow/scripts/maplib.py",
     "workflow/scripts/measurement_overlay.py",
     "workflow/scripts/measurement_calibrate.py",
 ]
@@ -119,12 +117,10 @@ rule measurement_figure:
     input:
         default="results/measurements/{mvehicle}/{mtest}.csv",
         calibrated="results/measurements/{mvehicle}/calibrated/{mtest}.csv",
+        stats="results/measurements/{mvehicle}/{mtest}.stats.json",
         code=FIGURE_CODE_MEASURE,
     output:
         figure="results/figures/measurements/{mvehicle}/{mtest}.png",
-    params:
-        title=lambda w: f"{vname(w.mvehicle)}: {w.mtest}",
-        synthetic=lambda w: _is_synthetic(w.mtest),
     conda:
         ENV
     log:

@@ -4,12 +4,10 @@ import os
 import sys
 
 sys.path.insert(0, os.getcwd())   # the workflow's solver/ (the copy the rules track)
-sys.path.insert(0, os.path.dirname(__file__))
 
-import maplib  # noqa: E402
 import yaml  # noqa: E402
 
-from solver import load_vehicle  # noqa: E402
+from solver import io, load_vehicle, vehicle_from_mapping  # noqa: E402
 from solver.fitting import calibrate, calibrated_yaml  # noqa: E402
 from solver.measure import read_measurement  # noqa: E402
 
@@ -25,13 +23,9 @@ def main(inputs, outputs, params):
     with open(inputs["vehicle"], encoding="utf-8") as fh:
         raw = yaml.safe_load(fh)
     text = calibrated_yaml(raw, fit, [os.path.basename(t.path) for t in tests])
-    os.makedirs(os.path.dirname(outputs["vehicle"]) or ".", exist_ok=True)
-    tmp = outputs["vehicle"] + ".tmp"
-    with open(tmp, "w", encoding="utf-8") as fh:
-        fh.write(text)
-    load_vehicle(tmp)                      # the calibrated file must load as it is written
-    os.replace(tmp, outputs["vehicle"])
-    maplib.write_json(outputs["fit"], {
+    vehicle_from_mapping(yaml.safe_load(text), outputs["vehicle"])   # must load as written
+    io.write_text(outputs["vehicle"], text)
+    io.write_json(outputs["fit"], {
         "vehicle": params["vehicle_id"], "tests": [t.test for t in tests],
         "synthetic": any(t.synthetic for t in tests), **options,
         "parameters": fit.records(), "correlation": fit.correlation.tolist(),

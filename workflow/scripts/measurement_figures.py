@@ -6,6 +6,7 @@ never joined to the valid ones; synthetic data say so in the title.
 
 import csv
 import io
+import json
 import os
 import sys
 from pathlib import Path
@@ -97,12 +98,14 @@ def save(fig, path):
     tmp.replace(path)
 
 
-def main(inputs, outputs, params):
-    """inputs: default, calibrated (overlay CSVs); outputs: figure; params: title, synthetic."""
+def main(inputs, outputs, params=None):
+    """inputs: default, calibrated (overlay CSVs), stats (JSON); outputs: figure."""
     tables = {"default": read_table(inputs["default"]),
               "calibrated": read_table(inputs["calibrated"])}
-    title = params["title"] + (" — SYNTHETIC data (model + stated noise)"
-                               if params["synthetic"] else "")
+    with open(inputs["stats"], encoding="utf-8") as fh:
+        stats = json.load(fh)
+    title = f"{stats['vehicle_name']}: {stats['test']}" + (
+        " — SYNTHETIC data (model + stated noise)" if stats["synthetic"] else "")
     save(draw(tables, title), outputs["figure"])
 
 

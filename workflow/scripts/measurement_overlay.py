@@ -4,11 +4,8 @@ import os
 import sys
 
 sys.path.insert(0, os.getcwd())   # the workflow's solver/ (the copy the rules track)
-sys.path.insert(0, os.path.dirname(__file__))
 
-import maplib  # noqa: E402
-
-from solver import load_vehicle  # noqa: E402
+from solver import io, load_vehicle  # noqa: E402
 from solver.measure import read_measurement  # noqa: E402
 from solver.measure.overlay import overlay_table, residual_stats  # noqa: E402
 
@@ -19,10 +16,10 @@ def main(inputs, outputs, params):
     m = read_measurement(inputs["csv"], params["vehicle_id"])
     options = {"geometry": params["geometry"], "equations": params["equations"]}
     table = overlay_table(vehicle, m, **options)
-    columns = list(table)
-    maplib.write_csv(outputs["table"], columns, zip(*(table[c] for c in columns), strict=True))
-    maplib.write_json(outputs["stats"], {
-        "vehicle": m.vehicle_id, "test": m.test, "file": m.path, "synthetic": m.synthetic,
+    io.write_columns(outputs["table"], table)
+    io.write_json(outputs["stats"], {
+        "vehicle": m.vehicle_id, "vehicle_name": vehicle.name, "test": m.test, "file": m.path,
+        "synthetic": m.synthetic,
         "vehicle_file": inputs["vehicle"], "inputs": list(m.inputs), "outputs": list(m.outputs),
         "n_points": m.n_points, "warnings": list(m.warnings), **options,
         "estimated": [r["key"] for r in vehicle.estimated],
