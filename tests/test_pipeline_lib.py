@@ -72,3 +72,36 @@ def test_ratio_classes_from_inverse_ratio():
     assert maplib.ratio_class(inv) == "> 1 / 0..1 / inf / < 0"
 
 
+
+
+def test_scripts_run_in_process_from_their_inputs(tmp_path):
+    """solve_variant.main then study_tables.main, as the rules call them, without Snakemake."""
+    import types
+
+    import solve_variant
+    import study_tables
+
+    from solver.grids import grid_values
+    from solver.io import read_json, read_map
+
+    ns = types.SimpleNamespace
+    root = Path(__file__).resolve().parents[1]
+    job = {"vehicle_file": str(root / "config/vehicles/gtr.yaml"), "spec": {"kind": "base"},
+           "bank_deg": 0.0, "geometry": "exact", "equations": "printed",
+           "grid": {"roll_deg": grid_values(0, 30, 5), "radius_m": grid_values(10, 150, 20)}}
+    out = ns(map=tmp_path / "gtr.csv", lines=tmp_path / "gtr.json",
+             regions=tmp_path / "regions_gtr.csv")
+    log = solve_variant.main(ns(vehicle=job["vehicle_file"]), out, ns(id="gtr", variant=job))
+    assert log.startswith("gtr: 56 states")
+    m = read_map(out.map)
+    assert m.roll_deg.tolist() == job["grid"]["roll_deg"] and m.valid.any()
+    assert read_json(out.lines)["variant"] == "gtr"
+
+    study = {"rows": [{"id": "gtr", "vehicle": "gtr", "rider": False}]}
+    table = tmp_path / "comparison.csv"
+    study_tables.main(ns(maps=[out.map], lines=[out.lines]), ns(table=table),
+                      ns(kind="comparison", ids=["gtr"], study=study, line_radii=[50, 150],
+                         radii=[10, 50, 150]))
+    header, row = table.read_text().splitlines()
+    assert header.startswith("variant,vehicle,rider,phi10_deg") and row.startswith("gtr,gtr,")
+    assert read_json(tmp_path / "comparison.meta.json")["caption"].startswith("Vehicle")

@@ -1,7 +1,16 @@
-"""results/manifest.json: every variant (CONTRACT.md), in config order."""
+"""results/manifest.json: every variant (docs/CONTRACT.md), in config order."""
 
 import maplib as lib
 
-sm = snakemake  # noqa: F821 (injected by Snakemake)
-lib.write_json(sm.output[0], sm.params.manifest, indent=1)
-lib.note(sm, f"{len(sm.params.manifest)} variants")
+from solver.io import write_json
+
+
+def main(inputs, outputs, params):
+    """params.manifest: the plan's variant records."""
+    write_json(outputs[0], params.manifest, indent=1)
+    return f"{len(params.manifest)} variants"
+
+
+if __name__ == "__main__":
+    sm = snakemake  # noqa: F821 (injected by Snakemake)
+    lib.note(sm, main(sm.input, sm.output, sm.params))
