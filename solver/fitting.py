@@ -15,7 +15,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import yaml
-from scipy import optimize, stats
 
 from .errors import InputError
 from .measure.files import SOLVER_FIELD
@@ -64,6 +63,8 @@ def fit_least_squares(residuals, x0, lower, upper, names, diff_step=1e-6) -> Fit
     """Minimise sum(residuals(x)^2) within bounds; intervals and identifiability at the optimum.
 
     Generic in the model: `residuals(x)` returns the weighted residual vector."""
+    from scipy import optimize, stats  # here, not at import: the workflow parse imports TIED
+
     x0 = np.clip(np.asarray(x0, float), lower, upper)
     scale = np.where(np.abs(x0) > 0, np.abs(x0), np.asarray(upper, float) - lower)
     res = optimize.least_squares(residuals, x0, bounds=(lower, upper), x_scale=scale,
