@@ -5,9 +5,11 @@ work of issue 10) it times, as a user would run them (start-up included):
   - `state grand_king --roll 15 --radius 30` (best of 5),
   - `map grand_king` on 61 x 60 and on 121 x 120 (best of 3; CSV writing included),
   - a 1000 x 1000 map (1M states): wall time and peak RSS (skip with LARGE=0),
-and prints each figure with its ratio to the base, plus whether the two trees wrote the same
-bytes. Targets (issue 10): state <= 0.35 s; 121 x 120 map >= 3x faster; 1M map <= 0.3x the
-base time and < 2 GiB peak RSS.
+and prints each figure with its ratio to the base and the mode of the files written. (The bytes
+are not compared: main's model defaults changed since the base; tests/test_pipeline_io.py
+asserts that the vectorised, chunked writer gives the bytes of the cell rule.)
+Targets (issue 10): state <= 0.35 s; 121 x 120 map >= 3x faster; 1M map <= 0.3x the base time
+and < 2 GiB peak RSS.
   .venv/bin/python benchmarks/cli_bench.py
 """
 
@@ -34,8 +36,10 @@ def base_tree(folder: Path) -> Path:
     return folder
 
 
-def run(tree: Path, args: list[str]) -> tuple[float, float]:
-    """(wall s, peak RSS MiB) of `python -m solver ARGS` run in `tree`."""
+def run(tree: Path, args: list[str]) -> tuple[float, float, float]:
+    """(wall s, peak RSS MiB, CPU s) of `python -m solver ARGS` run in `tree`.
+
+    CPU (user + sys, worker processes included) stays comparable on a shared machine."""
     start = time.perf_counter()
     proc = subprocess.Popen([sys.executable, "-m", "solver", *args], cwd=tree,
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
@@ -45,12 +49,12 @@ def run(tree: Path, args: list[str]) -> tuple[float, float]:
     proc.stderr.close()
     if os.waitstatus_to_exitcode(status) != 0:
         raise SystemExit(f"{tree}: python -m solver {' '.join(args)} failed: {err}")
-    return wall, usage.ru_maxrss / 1024
+    return wall, usage.ru_maxrss / 1024, usage.ru_utime + usage.ru_stime
 
 
 def best(tree, args, repeats):
     runs = [run(tree, args) for _ in range(repeats)]
-    return min(r[0] for r in runs), max(r[1] for r in runs)
+    return min(r[0] for r in runs), max(r[1] for r in runs), min(r[2] for r in runs)
 
 
 def main() -> None:
@@ -72,6 +76,7 @@ def main() -> None:
         options = ["--geometry", "thesis", "--equations", "printed"]
         state = ["state", "grand_king", "--roll", "15", "--radius", "30", *options]
         show("state (wall, best of 5)", "s", {k: best(t, state, 5)[0] for k, t in trees.items()})
+        print(f"load average: {' '.join(Path('/proc/loadavg').read_text().split()[:3])}")
         for label, (roll, radius) in GRIDS.items():
             if label.startswith("1000") and not large:
                 continue
@@ -84,10 +89,10 @@ def main() -> None:
                 outputs[name] = out
             show(f"map {label} (wall{', best of 3' if repeats > 1 else ''})", "s",
                  {k: v[0] for k, v in figures.items()})
+            show(f"map {label} (CPU)", "s", {k: v[2] for k, v in figures.items()})
             show(f"map {label} (peak RSS)", "M", {k: v[1] for k, v in figures.items()})
-            same = outputs["base"].read_bytes() == outputs["this"].read_bytes()
-            mode = oct(outputs["this"].stat().st_mode & 0o777)
-            print(f"{'':34s} same bytes as base: {'yes' if same else 'NO'}; file mode {mode}")
+            modes = {k: oct(v.stat().st_mode & 0o777) for k, v in outputs.items()}
+            print(f"{'':34s} file mode: base {modes['base']}, this {modes['this']}")
             for out in outputs.values():
                 out.unlink()
 

@@ -26,14 +26,14 @@ for tree in base this; do
     find "$work/$tree" -name __pycache__ -prune -exec rm -rf {} +
 done
 
-declare -A seconds jobs
-timed() {  # timed <tree> <figure> <snakemake args...>: wall time (s) into seconds[tree/figure]
-    local tree=$1 figure=$2 start end log="$work/$1-${2// /_}.log"
+declare -A seconds cpu jobs
+timed() {  # timed <tree> <figure> <snakemake args...>: wall and CPU seconds of one snakemake
+    local tree=$1 figure=$2 log="$work/$1-${2// /_}.log" usage="$work/$1-${2// /_}.time"
     shift 2
-    start=$(date +%s%N)
-    (cd "$work/$tree" && "$snakemake" --cores 2 "$@" > "$log" 2>&1) || { cat "$log"; exit 1; }
-    end=$(date +%s%N)
-    seconds[$tree/$figure]=$(awk -v ns=$((end - start)) 'BEGIN {printf "%.2f", ns / 1e9}')
+    (cd "$work/$tree" && /usr/bin/time -f "%e %U %S" -o "$usage" \
+        "$snakemake" --cores 2 "$@" > "$log" 2>&1) || { cat "$log"; exit 1; }
+    seconds[$tree/$figure]=$(awk '{printf "%.2f", $1}' "$usage")
+    cpu[$tree/$figure]=$(awk '{printf "%.1f", $2 + $3}' "$usage")   # jobs included
     jobs[$tree/$figure]=$(awk '$1 == "total" {print $2; exit}' "$log")
 }
 
@@ -50,14 +50,20 @@ for tree in "${trees[@]}"; do
     timed "$tree" "no-op dry run" -n
 done
 
-printf '%-30s %6s %10s %10s %7s\n' figure jobs base this ratio
+ratio() { awk -v b="$1" -v t="$2" 'BEGIN {if (b + 0 > 0) printf "%.2f", t / b; else print "-"}'; }
+# Wall time is what a user waits; CPU time (user + sys of snakemake and its jobs) is what the
+# run costs, and stays comparable when other processes share the cores.
+printf '%-28s %5s %9s %9s %6s   %9s %9s %6s\n' figure jobs "wall base" "this" ratio \
+    "CPU base" "this" ratio
 for figure in "dry run from clean (DAG)" "full run from clean" "after adding one vehicle" \
               "no-op dry run"; do
     b="${seconds[base/$figure]:-nan}" t="${seconds[this/$figure]}"
+    cb="${cpu[base/$figure]:-nan}" ct="${cpu[this/$figure]}"
     n="${jobs[this/$figure]:-}"
     [ "$figure" = "after adding one vehicle" ] && n="${jobs[this/dry run, one vehicle added]:-}"
     [ "$figure" = "full run from clean" ] && n="${jobs[this/dry run from clean (DAG)]:-}"
-    printf '%-30s %6s %9ss %9ss %6sx\n' "$figure" "${n:-0}" "$b" "$t" \
-        "$(awk -v b="$b" -v t="$t" 'BEGIN {if (b + 0 > 0) printf "%.2f", t / b; else print "-"}')"
+    printf '%-28s %5s %8ss %8ss %5sx   %8ss %8ss %5sx\n' "$figure" "${n:-0}" "$b" "$t" \
+        "$(ratio "$b" "$t")" "$cb" "$ct" "$(ratio "$cb" "$ct")"
 done
+echo "load average: $(cut -d' ' -f1-3 /proc/loadavg) (wall figures are only comparable on a quiet machine)"
 echo "targets: from clean <= 0.50x, one vehicle <= 0.60x, no-op dry run <= 3 s"

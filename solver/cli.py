@@ -71,6 +71,7 @@ def _grid(name, low=None, high=None, low_open=False):
 
 MAX_GRID = 10_000
 CHUNK_STATES = 32_768   # states solved at once by `map` (about 120 MB of solver arrays)
+MAX_WORKERS = 4         # processes solving the chunks of a large map
 ROLL = dict(low=-89.999, high=90.0)
 RADIUS = dict(low=0.0, low_open=True)
 
@@ -129,21 +130,48 @@ def _jsonable(value):
     return value
 
 
-def write_map(out, vehicle, roll, radius, options, chunk_states=CHUNK_STATES):
+def _chunk_csv(vehicle, roll, radius, phi10_deg, options):
+    """CSV lines of the states of roll x radius (one chunk of a map)."""
+    r2, R2 = np.meshgrid(roll, radius, indexing="ij")
+    with np.errstate(all="ignore"):
+        table = solve(vehicle, roll_deg=r2, radius_m=R2, phi10_deg=phi10_deg, **options).table()
+    return format_columns([table[k] for k in SCALAR_FIELDS])
+
+
+def _workers():
+    return min(MAX_WORKERS, len(os.sched_getaffinity(0)))
+
+
+def write_map(out, vehicle, roll, radius, options, chunk_states=CHUNK_STATES, workers=None):
     """Solve the roll x radius grid in chunks of whole roll rows and write its CSV.
 
-    phi10 (for the region labels) is found once; each chunk is solved, formatted and appended,
-    so memory stays bounded for any grid. States are solved independently, so the bytes do not
-    depend on the chunk size.
+    phi10 (for the region labels) is found once; each chunk is solved, formatted and appended
+    in order, so memory stays bounded for any grid. A map of several chunks is solved by up to
+    `workers` processes (default: the usable cores, at most MAX_WORKERS), at most two chunks
+    ahead of the writer. States are solved independently, so the bytes depend neither on the
+    chunk size nor on the number of processes.
     """
     f10 = phi10(vehicle, **options)
-    rows_per_chunk = max(1, chunk_states // radius.size)
+    rows = max(1, chunk_states // radius.size)
+    chunks = [roll[start:start + rows] for start in range(0, roll.size, rows)]
+    workers = _workers() if workers is None else workers
     with atomic_text(out) as handle:
         handle.write(header_line(SCALAR_FIELDS))
-        for start in range(0, roll.size, rows_per_chunk):
-            r2, R2 = np.meshgrid(roll[start:start + rows_per_chunk], radius, indexing="ij")
-            table = solve(vehicle, roll_deg=r2, radius_m=R2, phi10_deg=f10, **options).table()
-            handle.write(format_columns([table[k] for k in SCALAR_FIELDS]))
+        if workers <= 1 or len(chunks) < 3:
+            for part in chunks:
+                handle.write(_chunk_csv(vehicle, part, radius, f10, options))
+            return
+        from collections import deque
+        from concurrent.futures import ProcessPoolExecutor  # only a large map needs them
+
+        with ProcessPoolExecutor(workers) as pool:
+            pending = deque()
+            for part in chunks:
+                pending.append(pool.submit(_chunk_csv, vehicle, part, radius, f10, options))
+                if len(pending) > workers + 1:
+                    handle.write(pending.popleft().result())
+            while pending:
+                handle.write(pending.popleft().result())
 
 
 def _map(args, vehicle):

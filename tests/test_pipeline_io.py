@@ -150,13 +150,14 @@ def test_cli_files_get_the_umask_mode(tmp_path, umask):
     assert stat.S_IMODE(out.stat().st_mode) == 0o666 & ~umask
 
 
-@pytest.mark.parametrize("geometry", ["thesis", "exact"])
-def test_a_chunked_map_has_the_bytes_of_one_solve(tmp_path, geometry):
+@pytest.mark.parametrize(("geometry", "workers"), [("thesis", 1), ("exact", 2)])
+def test_a_chunked_map_has_the_bytes_of_one_solve(tmp_path, geometry, workers):
     vehicle = load_vehicle("grand_king")
     roll, radius = np.array(grid_values(0, 30, 1.5)), np.array(grid_values(5, 300, 15))
     options = {"bank_deg": 0.0, "geometry": geometry, "equations": "printed"}
     with np.errstate(all="ignore"):
-        write_map(tmp_path / "chunked.csv", vehicle, roll, radius, options, chunk_states=50)
+        write_map(tmp_path / "chunked.csv", vehicle, roll, radius, options, chunk_states=50,
+                  workers=workers)
         r2, R2 = np.meshgrid(roll, radius, indexing="ij")
         write_columns(tmp_path / "whole.csv", solve(vehicle, roll_deg=r2, radius_m=R2,
                                                     **options).table())
