@@ -10,7 +10,7 @@ def phi(lines):
     return float("nan") if lines["phi10_deg"] is None else float(lines["phi10_deg"])
 
 
-def comparison(study, data, params):
+def comparison(study, data, params, inputs):
     radii = [float(r) for r in params.line_radii]
     tau_radii = [float(r) for r in params.radii]
     cols = ["variant", "vehicle", "rider", "phi10_deg", "region_I_V_min_kmh",
@@ -43,18 +43,18 @@ def effects(study, data, radii, key_cols, base_of=None):
     return ["variant", "base", *key_cols, *lib.effect_columns(radii)], rows
 
 
-def perturbation(study, data, params):
+def perturbation(study, data, params, inputs):
     cols, rows = effects(study, data, params.line_radii, ["parameter", "factor"])
     return cols, rows, "Parameter perturbation on the base vehicle (thesis Tables 4-7 to 4-15)"
 
 
-def powertrain(study, data, params):
+def powertrain(study, data, params, inputs):
     cols, rows = effects(study, data, params.line_radii, ["key", "label", "added_mass_kg"])
     return cols, rows, ("EV and hybrid conversions compared with the base scooter (thesis "
                         "Tables 5-4, 5-5); added_mass_kg = mass added minus mass removed")
 
 
-def camber(study, data, params):
+def camber(study, data, params, inputs):
     flat = next(r["id"] for r in study["rows"] if r["bank_deg"] == 0.0)
     cols, rows = effects(study, data, params.line_radii, ["bank_deg"], base_of=lambda r: flat)
     return cols, rows, ("Road bank sweep (thesis 5-4): how phi10, the tau0 line and the "
@@ -62,14 +62,14 @@ def camber(study, data, params):
                         "positive bank tilts the road toward the turn centre")
 
 
-def options(study, data, params):
+def options(study, data, params, inputs):
     cols, rows = effects(study, data, params.line_radii, ["vehicle", "geometry", "equations"],
                          base_of=lambda r: r["base"])
     return cols, rows, ("Model options (SPEC section 5) against the default geometry 'exact', "
                         "equations 'printed'")
 
 
-def posture(study, data, params):
+def posture(study, data, params, inputs):
     from solver import load_vehicle, solve
     from solver.variants import build_variant
 
@@ -80,10 +80,11 @@ def posture(study, data, params):
     bm, bl = data[study["base"]]
     cols = ["variant", "base", "key", "label", "pitch_deg", "lean_deg",
             *lib.effect_columns(radii), "check_V_kmh", "check_valid"]
+    vehicle = load_vehicle(inputs.vehicle)       # every posture variant edits the base vehicle
     rows = []
     for r in rows_in:
         job = params.solve[r["id"]]
-        veh = build_variant(load_vehicle(job["vehicle_file"]), job["spec"])
+        veh = build_variant(vehicle, job["spec"])
         st = solve(veh, roll_deg=float(check["roll_deg"]), radius_m=float(check["radius_m"]),
                    bank_deg=job["bank_deg"], geometry=job["geometry"],
                    equations=job["equations"]).table()
@@ -103,9 +104,10 @@ PLAIN_CAPTION = {"comparison"}      # the others also state the direction rule
 
 
 def main(inputs, outputs, params):
-    """inputs.maps / inputs.lines: the files of params.ids (same order); params.kind: the study."""
+    """inputs.maps / inputs.lines: the files of params.ids (same order), inputs.vehicle: the
+    posture base; params.kind: the study."""
     data = lib.load(params.ids, inputs.maps, inputs.lines)
-    cols, rows, caption = BUILDERS[params.kind](params.study, data, params)
+    cols, rows, caption = BUILDERS[params.kind](params.study, data, params, inputs)
     write_rows(outputs.table, cols, rows, TABLE_DIGITS)
     if params.kind not in PLAIN_CAPTION:
         caption = f"{caption}. {lib.EFFECT_RULE}"
