@@ -15,7 +15,6 @@ from workflow.lib import plan as _plan  # noqa: E402
 from workflow.lib.config import config_file_of  # noqa: E402
 
 
-
 class PipelineInputError(SystemExit):
     """Stops Snakemake with exactly one line (SystemExit: no traceback is printed)."""
 
