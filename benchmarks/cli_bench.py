@@ -4,7 +4,8 @@ For this tree and for a copy of the base commit (BASE_REF, default the commit be
 work of issue 10) it times, as a user would run them (start-up included):
   - `state grand_king --roll 15 --radius 30` (best of 5),
   - `map grand_king` on 61 x 60 and on 121 x 120 (best of 3; CSV writing included),
-  - a 1000 x 1000 map (1M states): wall time and peak RSS (skip with LARGE=0),
+  - a 1000 x 1000 map (1M states): wall time and peak RSS of its largest process (the CLI
+    solves a large map in up to 4 processes; skip with LARGE=0),
 and prints each figure with its ratio to the base and the mode of the files written. (The bytes
 are not compared: main's model defaults changed since the base; tests/test_pipeline_io.py
 asserts that the vectorised, chunked writer gives the bytes of the cell rule.)
@@ -90,7 +91,8 @@ def main() -> None:
             show(f"map {label} (wall{', best of 3' if repeats > 1 else ''})", "s",
                  {k: v[0] for k, v in figures.items()})
             show(f"map {label} (CPU)", "s", {k: v[2] for k, v in figures.items()})
-            show(f"map {label} (peak RSS)", "M", {k: v[1] for k, v in figures.items()})
+            show(f"map {label} (peak RSS, one process)", "M",
+                 {k: v[1] for k, v in figures.items()})
             modes = {k: oct(v.stat().st_mode & 0o777) for k, v in outputs.items()}
             print(f"{'':34s} file mode: base {modes['base']}, this {modes['this']}")
             for out in outputs.values():
