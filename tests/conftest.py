@@ -1,7 +1,11 @@
-"""Shared fixtures: a copy of the workflow in a temporary directory, run on a tiny config."""
+"""Shared fixtures: a copy of the workflow in a temporary directory, run on a tiny config.
+Also the CI rule: where CI=true, a browser or Slurm test that would skip for want of Chromium or
+Slurm fails instead (.ci/run installs both), so CI never passes without running them."""
 
 from __future__ import annotations
 
+import importlib.util
+import os
 import shutil
 import subprocess
 import sys
@@ -15,6 +19,50 @@ TINY = "config/test/tiny.yaml"
 TARGETS = ["results/manifest.json", "results/tables/validation.csv"]
 COPY = ["Snakefile", "workflow", "config", "solver", "profiles", "reports", "matplotlibrc"]
 IGNORE = shutil.ignore_patterns("__pycache__", "*.pyc", "report.html", ".snakemake", "results")
+IN_CI = os.environ.get("CI", "").lower() in ("true", "1", "yes")
+SBIN_PATH = os.pathsep.join([os.environ.get("PATH", ""), "/usr/sbin", "/sbin"])
+SLURM_TOOLS = ("munged", "mungekey", "slurmctld", "slurmd", "sbatch", "srun", "squeue", "sinfo",
+               "scontrol", "scancel")
+
+
+def missing_slurm_tools() -> list[str]:
+    """The commands of Debian's slurm-wlm and munge that are not installed."""
+    return [t for t in SLURM_TOOLS if shutil.which(t, path=SBIN_PATH) is None]
+
+
+def missing_browser_tools() -> list[str]:
+    """Debian's Chromium and the playwright package, where not installed."""
+    missing = [] if shutil.which("chromium") or Path("/usr/bin/chromium").exists() else ["chromium"]
+    return missing + ([] if importlib.util.find_spec("playwright") else ["playwright"])
+
+
+# marker (or word in a skip reason) -> what its tests need
+NEEDS = {"browser": missing_browser_tools, "chromium": missing_browser_tools,
+         "slurm": missing_slurm_tools}
+
+
+def pytest_configure(config):
+    config.addinivalue_line("markers", "slurm: runs the workflow on a real one-node Slurm "
+                                       "cluster (Debian's slurm-wlm and munge)")
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_makereport(item, call):
+    """In CI, a test skipped because Chromium or Slurm is missing is a failure."""
+    outcome = yield
+    report = outcome.get_result()
+    if not (IN_CI and report.skipped):
+        return
+    reason = str(report.longrepr[-1] if isinstance(report.longrepr, tuple) else report.longrepr)
+    for word, missing_tools in NEEDS.items():
+        if item.get_closest_marker(word) or word in reason.lower():
+            missing = missing_tools()
+            if missing:
+                report.outcome = "failed"
+                report.longrepr = (f"CI=true: {item.nodeid} must run in CI but would skip: "
+                                   f"{', '.join(missing)} not installed (.ci/run installs "
+                                   f"them; it should have failed). Skip reason: {reason}")
+                return
 
 
 def make_workdir(dst: Path) -> Path:
