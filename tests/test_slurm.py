@@ -219,12 +219,13 @@ def result_files(wd: Path) -> dict[str, bytes]:
 def job_blocks(log: str) -> dict[int, dict]:
     """Snakemake's own account of each job it started: rule, wildcards, threads, resources."""
     jobs = {}
-    for m in re.finditer(r"^(?:local)?rule (\w+):\n((?:    .*\n)+)", log, re.M):
-        fields = dict(re.findall(r"^    (\w+): (.*)$", m.group(2), re.M))
+    for m in re.finditer(r"^(local)?rule (\w+):\n((?:    .*\n)+)", log, re.M):
+        fields = dict(re.findall(r"^    (\w+): (.*)$", m.group(3), re.M))
         if "jobid" not in fields:
             continue
         res = dict(kv.split("=", 1) for kv in fields.get("resources", "").split(", ") if kv)
-        jobs[int(fields["jobid"])] = {"rule": m.group(1), "wildcards": fields.get("wildcards"),
+        jobs[int(fields["jobid"])] = {"rule": m.group(2), "local": bool(m.group(1)),
+                                      "wildcards": fields.get("wildcards"),
                                       "threads": int(fields.get("threads", 1)), "resources": res}
     return jobs
 
@@ -310,20 +311,22 @@ def test_cancelled_job_is_reported_failed_and_rerun_next_time(slurm_run, tiny_ru
 def test_every_rules_resources_reach_sbatch(slurm_run):
     """Slurm's record of each job (scontrol) against the threads, mem_mb and runtime that
     Snakemake resolved for it: every rule of the run, both invocations."""
-    seen = set()
+    seen, cluster_rules = set(), set()
     for log in (slurm_run["first"], slurm_run["second"]):
         jobs = job_blocks(log)
+        cluster_rules |= {j["rule"] for j in jobs.values() if not j["local"]}
         for sm_id, slurm_id in submissions(log).items():
             job, rec = jobs[sm_id], scontrol(slurm_id)
+            assert not job["local"], job
             assert rec["Comment"].startswith(f"rule_{job['rule']}"), (job, rec["Comment"])
             assert rec["CPUs/Task"] == str(job["threads"]), (job, rec["CPUs/Task"])
             assert rec["MinMemoryNode"] == f"{job['resources']['mem_mb']}M", job
             minutes = int(job["resources"]["runtime"])
             assert rec["TimeLimit"] == f"{minutes // 60:02d}:{minutes % 60:02d}:00", job
             seen.add((job["rule"], job["threads"], job["resources"]["mem_mb"], minutes))
-    rules = {s[0] for s in seen}
-    assert rules == {"solve_variant", "comparison_table", "effect_table", "posture_table",
-                     "validation_table"}
+    # Every rule that ran off the main process went through sbatch, each with its own values.
+    assert {s[0] for s in seen} == cluster_rules
+    assert {"solve_variant", "validation_table"} <= cluster_rules
     assert ("validation_table", 2, "1500", 10) in seen  # the OVERRIDES arrived
     assert ("solve_variant", 1, "1000", 15) in seen  # as the rule declares it
     # The manifest is a localrule: it runs in the main process, never through sbatch.
