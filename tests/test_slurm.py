@@ -241,18 +241,34 @@ def scontrol(jobid: str) -> dict[str, str]:
     return dict(re.findall(r"(\S+?)=(\S*)", text))
 
 
-def running_job(prefix: str) -> tuple[str, str] | None:
-    """A running Slurm job whose comment (the plugin writes rule_<rule>_wildcards_<w>) starts
-    with `prefix`: (job id, comment)."""
-    for line in run("squeue", "-h", "-t", "RUNNING", "-o", "%i|%k", check=False).splitlines():
-        jobid, _, comment = line.partition("|")
-        if comment.startswith(prefix):
+def running_job(prefix: str, workdir: Path) -> tuple[str, str] | None:
+    """A running Slurm job of the run in `workdir` whose comment (the plugin writes
+    rule_<rule>_wildcards_<w>) starts with `prefix`: (job id, comment)."""
+    for line in run("squeue", "-h", "-t", "RUNNING", "-o", "%i|%k|%Z", check=False).splitlines():
+        jobid, comment, cwd = line.split("|", 2)
+        if comment.startswith(prefix) and Path(cwd) == workdir:
             return jobid, comment
     return None
 
 
 @pytest.fixture(scope="module")
-def slurm_run(cluster, tmp_path_factory):
+def limits_run(cluster, tmp_path_factory):
+    """Started first, so that its 1-2 minutes of waiting for Slurm's time limit overlap the main
+    run: jobs over their memory or time (see the last test)."""
+    wd = make_workdir(tmp_path_factory.mktemp("slurm-limits"))
+    (wd / "limits.smk").write_text(LIMITS_SNAKEFILE)
+    log = wd / "limits.log"
+    proc = slurm_snakemake(wd, "--snakefile", "limits.smk", "--retries", "0",
+                           "--set-resources", "solve_variant:mem_mb=60", log=log,
+                           targets=["results/maps/gtr.csv", "results/over_time.txt"])
+    yield {"wd": wd, "proc": proc, "log": log}
+    if proc.poll() is None:
+        proc.send_signal(signal.SIGINT)
+        proc.wait(timeout=60)
+
+
+@pytest.fixture(scope="module")
+def slurm_run(cluster, limits_run, tmp_path_factory):
     """The tiny config on Slurm: a first run in which one solve_variant job is killed with
     scancel mid-run, then the same command again, as a user would after the failure."""
     wd = make_workdir(tmp_path_factory.mktemp("slurm-run"))
@@ -263,7 +279,7 @@ def slurm_run(cluster, tmp_path_factory):
     killed = None
     deadline = time.time() + 300
     while killed is None and proc.poll() is None and time.time() < deadline:
-        found = running_job("rule_solve_variant_wildcards_")
+        found = running_job("rule_solve_variant_wildcards_", wd)
         if found:
             time.sleep(2)  # well inside the job (about 10 s): its Snakemake has started
             run("scancel", found[0])
@@ -351,16 +367,11 @@ rule over_time:
 """
 
 
-def test_jobs_over_their_time_or_memory_fail_with_slurms_reason(cluster, tmp_path):
+def test_jobs_over_their_time_or_memory_fail_with_slurms_reason(limits_run):
     """solve_variant with too little memory (the real job, killed by Slurm's memory check) and a
     job that outlives its runtime: both fail, and the Snakemake log says why, in Slurm's words."""
-    wd = make_workdir(tmp_path / "limits")
-    (wd / "limits.smk").write_text(LIMITS_SNAKEFILE)
-    log = wd / "limits.log"
-    proc = slurm_snakemake(wd, "--snakefile", "limits.smk", "--retries", "0",
-                           "--set-resources", "solve_variant:mem_mb=60", log=log,
-                           targets=["results/maps/gtr.csv", "results/over_time.txt"])
-    rc = finish(proc, timeout=400)
+    wd, log = limits_run["wd"], limits_run["log"]
+    rc = finish(limits_run["proc"], timeout=400)
     text = log.read_text()
     assert rc != 0, text[-5000:]
     # Time: Slurm's state and its own message, both printed by Snakemake.
