@@ -76,3 +76,17 @@ def test_estimated_key_is_a_calibration_target():
     m = parse_measurement(csv_text(cols), "synthetic.csv", "gtr", "synthetic")
     fit = calibrate(partial, [m], {"C_phi_f": (0.0, 0.2), "I_xr": (5.0, 60.0)})
     assert fit.success and np.isfinite(fit.value).all()
+
+
+def test_report_vehicle_table_marks_estimated_values(tmp_path):
+    import sys
+    sys.path.insert(0, str(VEHICLES.parents[1] / "workflow" / "scripts"))
+    import report_config
+
+    path = tmp_path / "partial.yaml"
+    front = ("I_xf", "I_yf", "I_zf", "l_z")      # a whole tensor: mixed ones may be unphysical
+    path.write_text(yaml.safe_dump(without(TABLES["gtr"], front, "estimate")))
+    table = report_config.vehicle_tables([("partial", path)])
+    values = {r["symbol"]: r["values"][0] for r in table["body"]}
+    marked = {k for k, v in values.items() if v.endswith("(estimated)")}
+    assert marked == set(front)

@@ -71,7 +71,9 @@ def vehicle_params(path: Path) -> dict:
     """The vehicle's parameters with the solver's defaults filled in (raw YAML as fallback)."""
     try:
         from solver import load_vehicle
-        return dict(load_vehicle(str(path)).params)
+        vehicle = load_vehicle(str(path))
+        # keys filled by solver.estimates (not in the file) are marked in the vehicle table
+        return {**vehicle.params, "_estimated": tuple(r["key"] for r in vehicle.estimated)}
     except Exception:  # noqa: BLE001 - the report still shows what the file says
         return dict(yaml.safe_load(Path(path).read_text(encoding="utf-8")))
 
@@ -82,7 +84,9 @@ def vehicle_tables(vehicles: list[tuple[str, Path]]) -> dict:
     cols = [{"id": vid, "name": str(params[vid].get("name", vid)), "file": str(p)}
             for vid, p in vehicles]
     body = [{"symbol": sym, "unit": unit, "meaning": what,
-             "values": [fmt_num(params[v].get(key)) for v, _ in vehicles]}
+             "values": [fmt_num(params[v].get(key)) + (
+                 " (estimated)" if key in params[v].get("_estimated", ()) else "")
+                 for v, _ in vehicles]}
             for key, sym, unit, what in VEHICLE_ROWS]
     rider = [{"symbol": sym, "unit": unit,
               "values": [fmt_num(params[v].get(key)) for v, _ in vehicles]}
