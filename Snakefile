@@ -24,5 +24,6 @@ rule all:
         "results/manifest.json",
         "results/tables/validation.csv",
         branch(REPRODUCTION_ACTIVE, then="results/tables/reproduction.csv"),
+        "results/tables/calibration.csv",
         "reports/report.html",
         MEASUREMENT_TARGETS,

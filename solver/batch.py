@@ -27,7 +27,7 @@ def tyre_constants(v, wheel):
 def kernel_constants_from_params(v, rear_extra=None):
     """Constants from a parameter mapping (floats or arrays). `rear_extra` gives what the flat
     keys cannot hold for an edited rear body: (y of the centre of mass, J_xy, J_yz)."""
-    from .geometry import front_com_upright, steering_axis_x
+    from .geometry import front_com_upright, q_upright_x, steering_axis_x
     eps = np.radians(v["epsilon_deg"])
     se, ce = np.sin(eps), np.cos(eps)
     cy, jxy, jyz = rear_extra if rear_extra is not None else (0.0, 0.0, 0.0)
@@ -37,7 +37,7 @@ def kernel_constants_from_params(v, rear_extra=None):
         "rho_f": v["rho_f"], "rho_r": v["rho_r"], "t_f": v["r_f"] - v["rho_f"],
         "t_r": v["r_r"] - v["rho_r"], "l1": v["r_f"] * se - v["a_n"],
         "ground_trail": v["a_n"] / ce,
-        "q_x": steering_axis_x(v, v["h_q"]), "q_z": -v["h_q"],
+        "q_x": q_upright_x(v), "q_axis_x": steering_axis_x(v, v["h_q"]), "q_z": -v["h_q"],
         "b_f": v["p"] - x_gf, "h_f": h_f,
         # G_f from Q: l_z along the steering axis (se, 0, ce), e_f normal to it (ce, 0, -se)
         "gf_axis_x": v["l_z"] * se + v["e_f"] * ce, "gf_axis_z": v["l_z"] * ce - v["e_f"] * se,

@@ -51,6 +51,57 @@ def rounded(n0):
     return round(round(n0 / N0_ROUNDING_N) * N0_ROUNDING_N, 6)
 
 
+# phi10 the thesis prints for the machines and variants it publishes one for: (value deg, where)
+# per printing; a second printing that differs is the "printed twice" of issue 15.
+THESIS_PHI10 = (
+    ("motorcycle1", "motorcycle1", {"kind": "base"}, ((26.0, "5-1 text"),)),
+    ("grand_king", "grand_king", {"kind": "base"},
+     ((24.4, "Table 4-6, 4-3 text and Tables 4-7 to 4-15"), (23.5, "5-1 text on Figure 5-3"))),
+    ("gtr", "gtr", {"kind": "base"}, ((19.4, "Tables 5-4 and 5-5"), (19.5, "5-1 text"))),
+    ("venox", "venox", {"kind": "base"}, ()),
+    ("choinori", "choinori", {"kind": "base"}, ()),
+    ("grand_king-p-x0.8", "grand_king", {"kind": "perturb", "parameter": "p", "factor": 0.8},
+     ((29.2, "Table 4-7"), (29.0, "4-3 text"))),
+    ("grand_king-p-x1.2", "grand_king", {"kind": "perturb", "parameter": "p", "factor": 1.2},
+     ((21.0, "Table 4-7 and 4-3 text"),)),
+    ("grand_king-C_lambda_r-x1.2", "grand_king",
+     {"kind": "perturb", "parameter": "C_lambda_r", "factor": 1.2}, ((27.2, "Table 4-15"),)),
+    ("grand_king-C_lambda_r-x0.8", "grand_king",
+     {"kind": "perturb", "parameter": "C_lambda_r", "factor": 0.8}, ((21.2, "Table 4-15"),)),
+)
+CALIBRATION_COLUMNS = ("target_case", "target_source", "target_phi10_deg", "N0_N", "variant",
+                       "phi10_deg", "phi10_shift_deg", "thesis_phi10_deg", "thesis_source",
+                       "thesis_phi10_alt_deg", "thesis_alt_source")
+
+
+def calibration_rows(vehicles, **options):
+    """Rows of results/tables/calibration.csv: N0 under each printed calibration target and the
+    phi10 of every published variant whose vehicle is in `vehicles` (id -> Vehicle) under it.
+    phi10_shift_deg is the change from the calibrated case (the first target)."""
+    from .variants import build_variant
+    if CALIBRATION_VEHICLE not in vehicles:
+        return []
+    rows, calibrated = [], {}
+    for target in CALIBRATION_TARGETS:
+        n0 = calibrate_nominal_load(vehicles[CALIBRATION_VEHICLE], target["phi10_deg"],
+                                    **options)
+        for variant, vid, spec, printings in THESIS_PHI10:
+            if vid not in vehicles:
+                continue
+            built = build_variant(vehicles[vid].with_params(N0_f=n0, N0_r=n0), spec)
+            value = phi10(built, **options)
+            calibrated.setdefault(variant, value)
+            first = printings[0] if printings else (None, None)
+            alt = printings[1] if len(printings) > 1 else (None, None)
+            rows.append({"target_case": target["case"], "target_source": target["source"],
+                         "target_phi10_deg": target["phi10_deg"], "N0_N": n0,
+                         "variant": variant, "phi10_deg": value,
+                         "phi10_shift_deg": value - calibrated[variant],
+                         "thesis_phi10_deg": first[0], "thesis_source": first[1],
+                         "thesis_phi10_alt_deg": alt[0], "thesis_alt_source": alt[1]})
+    return rows
+
+
 def main():
     n0 = default_nominal_load()
     print(f"N0 = {n0:.3f} N (Grand King phi10 = {CALIBRATION_PHI10_DEG} deg, default options); "

@@ -172,6 +172,13 @@ def steering_axis_x(v, height):
     return v["p"] + v["a_n"] / np.cos(eps) - height * np.tan(eps)
 
 
+def q_upright_x(v):
+    """Q ahead of the rear contact, upright: on the steering axis at the height h_q, or at the
+    tabled b_q when the vehicle asks for it (`q_at_tabled_b_q`, set only by
+    solver.vehicle.with_q_at_tabled_b_q: the appendix program's `Xq=Xpr+bq`)."""
+    return v["b_q"] if v.get("q_at_tabled_b_q") else steering_axis_x(v, v["h_q"])
+
+
 def axis_offset_of_q(v):
     """How far the tabled b_q lies ahead of the steering axis at the height h_q (m)."""
     return v["b_q"] - steering_axis_x(v, v["h_q"])
@@ -277,9 +284,10 @@ def exact_placement(c, sp, cp, sd, cd, phi):
     r_r = c["r_r"]
     cx, cy, cz = c["com_r"]
     qs = (c["q_x"], 0.0, c["q_z"] + r_r)
+    qa = (c["q_axis_x"], 0.0, c["q_z"] + r_r)       # G_f is placed from the axis point
     gx, gz = c["gf_axis_x"], c["gf_axis_z"]         # l_z along the axis + e_f normal to it
     s = front.steer
-    gf = tuple(qs[i] + s[0][i] * gx + s[2][i] * gz for i in range(3))
+    gf = tuple(qa[i] + s[0][i] * gx + s[2][i] * gz for i in range(3))
     centre = place(front.axle)
     front_axes = tuple(_roll(sp, cp, _pitch(sm, cm, col)) for col in _steered_columns(c, sd,
                                                                                         cd))

@@ -14,7 +14,11 @@ from .errors import InputError
 from .geometry import steering_axis_x
 from .rotations import rot_x, rot_y
 
-PERTURBABLE = ("p", "epsilon", "a_n", "r_f", "r_r", "m_f", "m_r", "C_lambda_f", "C_lambda_r")
+# C_lambda_f / C_lambda_r scale the camber stiffness with the cornering stiffness (thesis 4-3-6,
+# after its [20]: camber stiffness is proportional to cornering stiffness); the *_decoupled
+# variants keep the camber stiffness, to show how much of the effect the coupling carries.
+PERTURBABLE = ("p", "epsilon", "a_n", "r_f", "r_r", "m_f", "m_r", "C_lambda_f", "C_lambda_r",
+               "C_lambda_f_decoupled", "C_lambda_r_decoupled")
 KINDS = ("base", "empty", "perturb", "bodies", "posture")
 
 
@@ -48,7 +52,8 @@ def remove_rider(vehicle, inertia_fallback="scale"):
         note = (f"removing the rider by the parallel-axis theorem leaves an unphysical rear "
                 f"inertia ({problems[0]}); used the tabled rear inertia x {ratio:.3f} (mass "
                 "ratio) with the exact mass and centre of mass instead")
-        return _checked(vehicle, scaled, None, "removing the rider").with_note(note)
+        return (_checked(vehicle, scaled, None, "removing the rider").with_note(note)
+                .with_approximation("rear_inertia_scaled"))
     return _checked(vehicle, rear, None, "removing the rider")
 
 
@@ -140,9 +145,14 @@ def perturb(vehicle, parameter, factor):
         rear = vehicle.rear
         scaled = Body(rear.mass * factor, rear.com, rear.inertia, rear.name)
         return vehicle.with_params(m_r=v["m_r"] * factor).with_rear(scaled, vehicle.rider)
-    wheel = parameter[-1]
+    wheel = parameter.removesuffix("_decoupled")[-1]
     key = f"C_lambda_scale_{wheel}"
-    return vehicle.with_params(**{key: v[key] * factor})
+    if parameter.endswith("_decoupled"):
+        return vehicle.with_params(**{key: v[key] * factor})
+    # C_phi is the camber stiffness over the unscaled cornering stiffness: scaling it by the
+    # same factor keeps the ratio to the scaled cornering stiffness (SPEC section 6)
+    return vehicle.with_params(**{key: v[key] * factor,
+                                  f"C_phi_{wheel}": v[f"C_phi_{wheel}"] * factor})
 
 
 def build_variant(vehicle, spec):

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import logging
 import math
 import re
 from dataclasses import dataclass, field, replace
@@ -16,7 +17,22 @@ from .errors import InputError
 from .estimates import estimate_note, fill_estimates
 from .geometry import axis_offset_of_q
 
+LOG = logging.getLogger(__name__)
+LOG.addHandler(logging.NullHandler())   # logged for whoever configures logging, never printed
 SCHEMA_PATH = Path(__file__).with_name("schemas") / "vehicle.schema.yaml"
+# Unit slips to suggest when a value is outside its plausible range (x-plausible in the schema):
+# (factor applied to the value, what it means), tried in order.
+UNIT_SLIPS = {
+    "length": ((1e-3, "millimetres"), (1e-2, "centimetres"), (1e3, "kilometres")),
+    "mass": ((1e-3, "grams"), (0.45359237, "pounds")),
+    "inertia": ((1e-4, "kg cm^2"), (1e-3, "g m^2"), (1e-6, "g cm^2")),
+    "force": ((9.81, "kgf"), (1e3, "kN")),
+    "angle": ((180 / math.pi, "radians"),),
+    "slip": ((math.pi / 180, "degrees"),),
+    "ratio": ((1e-2, "per cent"),),
+}
+UNITS = {"length": "m", "mass": "kg", "inertia": "kg m^2", "force": "N", "angle": "deg",
+         "slip": "rad", "ratio": ""}
 RIDER_KEYS = ("m_b", "I_xb", "I_yb", "I_zb", "b_b", "h_b", "l_b")
 VEHICLE_ID = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_.-]*$")
 
@@ -37,7 +53,15 @@ TYRE_DEFAULTS = {
     "lambda_max_f": 0.10, "lambda_max_r": 0.075,
     "mu_f": 0.015, "f_w_f": 0.015, "f_w_r": 0.015,
 }
-OTHER_DEFAULTS = {"I_xzf": 0.0, "accept_triangle_violation": False}
+OTHER_DEFAULTS = {"I_xzf": 0.0, "accept_triangle_violation": False, "rider_in_rear": "stated"}
+# Machine-readable marks of a vehicle or variant resting on an approximation (issue 15 item 4),
+# so that tables and the report can mark it wherever it appears.
+APPROXIMATIONS = {
+    "rider_in_rear_assumed": "the table does not state that the rider is included in m_r and "
+                             "the rear inertias; assumed so (rider_in_rear: assumed)",
+    "rear_inertia_scaled": "the rider cannot be removed from the published rear inertia by the "
+                           "parallel-axis theorem; the rear inertia is scaled by the mass ratio",
+}
 
 
 @dataclass(frozen=True)
@@ -51,6 +75,13 @@ class Vehicle:
     has_rider_override: bool = False
     notes: tuple = ()
     estimated: tuple = ()     # keys filled by solver.estimates: {"key", "value", "rule", ...}
+    approximations: tuple = ()     # keys of APPROXIMATIONS
+    warnings: tuple = ()           # unusual but plausible values (one line each)
+
+    @property
+    def approximate(self) -> bool:
+        """True when the vehicle rests on a stated approximation (see `approximations`)."""
+        return bool(self.approximations)
 
     @property
     def name(self) -> str:
@@ -93,9 +124,23 @@ class Vehicle:
     def with_note(self, note: str) -> Vehicle:
         return replace(self, notes=(*self.notes, note))
 
+    def with_approximation(self, key: str) -> Vehicle:
+        if key not in APPROXIMATIONS:
+            raise ValueError(f"approximation {key!r}: expected one of {', '.join(APPROXIMATIONS)}")
+        if key in self.approximations:
+            return self
+        return replace(self, approximations=(*self.approximations, key))
+
     def front_tensor(self) -> np.ndarray:
         p = self.params
         return tensor_from_products(p["I_xf"], p["I_yf"], p["I_zf"], pxz=p["I_xzf"])
+
+
+def with_q_at_tabled_b_q(vehicle) -> Vehicle:
+    """The vehicle with Q at the tabled b_q instead of on the steering axis, as the appendix
+    program has it (`Xq=Xpr+bq`): only for the thesis's-own-program reproduction (issue 15)."""
+    return vehicle.with_params(q_at_tabled_b_q=True).with_note(
+        "Q at the tabled b_q, off the steering axis (the appendix program's choice)")
 
 
 def _schema():
@@ -167,17 +212,51 @@ def vehicle_from_mapping(data, source="<memory>") -> Vehicle:
     errors = sorted(validator.iter_errors(data), key=lambda e: (list(e.path), e.message))
     if errors:
         raise InputError(_schema_message(errors[0], source, schema))
+    unusual = _check_magnitudes(data, schema, source)
     params = {**TYRE_DEFAULTS, **OTHER_DEFAULTS, **data}
     _check_consistency(params, source)
-    vehicle = Vehicle(params=params, source=source, estimated=estimated)
+    vehicle = Vehicle(params=params, source=source, estimated=estimated,
+                      warnings=tuple(unusual))
     if estimated:
         vehicle = vehicle.with_note(estimate_note(estimated))
+    for text in unusual:
+        LOG.warning("%s", text)
+    if params["rider_in_rear"] == "assumed":
+        vehicle = vehicle.with_approximation("rider_in_rear_assumed")
     offset = axis_offset_of_q(params)
     if abs(offset) > 1e-3:
         vehicle = vehicle.with_note(
             f"the tabled b_q = {params['b_q']} m lies {offset * 1e3:+.1f} mm off the steering axis "
             "that p, a_n and the caster define; Q is taken on the axis at the height h_q")
     return vehicle
+
+
+def _check_magnitudes(data, schema, source):
+    """Reject a value outside its key's plausible range (x-plausible), suggesting the unit slip
+    that would bring it into the usual range; return one line per value inside the plausible
+    but outside the usual range (x-usual)."""
+    unusual = []
+    for key, value in data.items():
+        prop = schema["properties"].get(key, {})
+        if "x-plausible" not in prop or isinstance(value, bool):
+            continue
+        low, high = prop["x-plausible"]
+        usual_low, usual_high = prop["x-usual"]
+        unit = f" {UNITS[prop['x-kind']]}".rstrip()
+        hint = ""
+        for factor, meaning in UNIT_SLIPS[prop["x-kind"]]:
+            guess = value * factor
+            if usual_low <= guess <= usual_high:
+                hint = f"; did you mean {guess:.4g}{unit} (the value in {meaning})?"
+                break
+        if not low <= value <= high:
+            raise InputError(f"{source}: key {key!r}: {value:g}{unit} is outside the plausible "
+                             f"range {low:g} to {high:g}{unit} of the {_expected(schema, key)}"
+                             f"{hint}")
+        if not usual_low <= value <= usual_high:
+            unusual.append(f"{source}: key {key!r}: {value:g}{unit} is plausible but unusual "
+                           f"(usually {usual_low:g} to {usual_high:g}{unit}){hint}")
+    return unusual
 
 
 def _schema_message(error, source, schema):

@@ -94,11 +94,13 @@ def test_unknown_vehicle_id_lists_the_known_ones():
 
 
 def test_unphysical_derived_bodies_are_rejected():
-    mc1 = load_vehicle("motorcycle1")
+    choinori = load_vehicle("choinori")
     with pytest.raises(InputError, match="removing the rider leaves an unphysical rear assembly"):
-        build_variant(mc1, {"kind": "empty", "inertia_fallback": "error"})
-    fallback = build_variant(mc1, {"kind": "empty"})
+        build_variant(choinori, {"kind": "empty", "inertia_fallback": "error"})
+    fallback = build_variant(choinori, {"kind": "empty"})
     assert fallback.notes and "mass ratio" in fallback.notes[0]
+    assert fallback.approximate and fallback.approximations == ("rear_inertia_scaled",)
+    assert not choinori.approximate
     gk = load_vehicle("grand_king")
     too_much = {"kind": "bodies", "remove": [{"name": "engine", "mass": 200.0, "x": 0.4, "z": 0.4}]}
     with pytest.raises(InputError, match="mass .* is not positive"):

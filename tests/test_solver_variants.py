@@ -90,10 +90,16 @@ def test_wheel_radius_perturbation_keeps_the_crown(gk, wheel):
         gk[f"r_{wheel}"] - gk[f"rho_{wheel}"])
 
 
-def test_cornering_stiffness_factor_keeps_the_camber_stiffness(gk):
-    """Stated choice: C_lambda x f scales the slip stiffness only; C_phi stays as tabled."""
-    stiff = build_variant(gk, {"kind": "perturb", "parameter": "C_lambda_r", "factor": 1.2})
-    t0, t1 = tyre_parameters(gk, "r"), tyre_parameters(stiff, "r")
+@pytest.mark.parametrize("parameter, camber_factor", [("C_lambda_r", 1.2),
+                                                      ("C_lambda_r_decoupled", 1.0),
+                                                      ("C_lambda_f", 1.2),
+                                                      ("C_lambda_f_decoupled", 1.0)])
+def test_cornering_stiffness_factor_and_the_camber_stiffness(gk, parameter, camber_factor):
+    """Thesis 4-3-6: camber stiffness is proportional to cornering stiffness, so C_lambda x f
+    scales both (the default); the *_decoupled variant scales the slip stiffness only."""
+    wheel = parameter.removesuffix("_decoupled")[-1]
+    stiff = build_variant(gk, {"kind": "perturb", "parameter": parameter, "factor": 1.2})
+    t0, t1 = tyre_parameters(gk, wheel), tyre_parameters(stiff, wheel)
     Fz, h = 1000.0, 1e-7
 
     def slope(tyre, slip, camber):
@@ -102,7 +108,7 @@ def test_cornering_stiffness_factor_keeps_the_camber_stiffness(gk):
     assert slope(t1, 0.0, 0) == pytest.approx(1.2 * slope(t0, 0.0, 0), rel=1e-5)
     camber0 = (magic_formula(0.0, h, Fz, 0.0, t0)[0] - magic_formula(0.0, -h, Fz, 0.0, t0)[0])
     camber1 = (magic_formula(0.0, h, Fz, 0.0, t1)[0] - magic_formula(0.0, -h, Fz, 0.0, t1)[0])
-    assert camber1 == pytest.approx(camber0, rel=1e-5)
+    assert camber1 == pytest.approx(camber_factor * camber0, rel=1e-5)
 
 
 def test_edited_rear_body_is_what_the_solver_uses(gk):

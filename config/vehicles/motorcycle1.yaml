@@ -24,11 +24,9 @@ e_f: 0.010
 l_z: 0.30
 b_q: 1.1445
 h_q: 0.820
-# Rider body (thesis Table 5-6), already merged into m_r and the rear inertias above.
-m_b: 65.0
-I_xb: 12.1787
-I_yb: 12.4443
-I_zb: 3.4681
-b_b: 0.4493
-h_b: 1.0038
-l_b: 0.0
+# Table 4-3 prints m_r = 153.4 with no "+65" and no statement that a rider is included, unlike
+# the four other tables: that the rider is in m_r and the rear inertias is an assumption.
+rider_in_rear: assumed
+# No rider block, so no empty variant: removing the Table 5-6 rider by the parallel-axis theorem
+# leaves a non-positive-definite rear tensor, and on an assumed rider with a scaled inertia the
+# empty machine would mislead more than it informs (issue 15 item 4).

@@ -14,45 +14,46 @@ $defs:
   any: {type: number}
 properties:
   name: {type: string, minLength: 1, description: "a non-empty display name"}
-  m_f: {$ref: "#/$defs/positive", description: "front assembly mass (kg), > 0"}
-  m_r: {$ref: "#/$defs/positive", description: "rear assembly mass incl. rider (kg), > 0"}
-  I_xf: {$ref: "#/$defs/positive", description: "front inertia about x_f (kg m^2), > 0"}
-  I_yf: {$ref: "#/$defs/positive", description: "front inertia about y_f (kg m^2), > 0"}
-  I_zf: {$ref: "#/$defs/positive", description: "front inertia about the steering axis (kg m^2), > 0"}
-  I_xzf: {$ref: "#/$defs/any", description: "front product of inertia, +integral x_f z_f dm (kg m^2); default 0"}
-  I_xr: {$ref: "#/$defs/positive", description: "rear roll inertia (kg m^2), > 0"}
-  I_yr: {$ref: "#/$defs/positive", description: "rear pitch inertia (kg m^2), > 0"}
-  I_zr: {$ref: "#/$defs/positive", description: "rear yaw inertia (kg m^2), > 0"}
-  I_xzr: {$ref: "#/$defs/any", description: "rear product of inertia, +integral x z dm, z down (kg m^2)"}
-  I_wf: {$ref: "#/$defs/nonnegative", description: "front wheel spin inertia (kg m^2), >= 0"}
-  I_wr: {$ref: "#/$defs/nonnegative", description: "rear wheel spin inertia (kg m^2), >= 0"}
-  p: {$ref: "#/$defs/positive", description: "wheelbase (m), > 0"}
-  a_n: {type: number, minimum: -0.5, maximum: 0.5, description: "normal trail (m), between -0.5 and 0.5"}
-  epsilon_deg: {type: number, minimum: 0, exclusiveMaximum: 90, description: "caster angle (deg), 0 <= caster < 90"}
-  r_f: {$ref: "#/$defs/positive", description: "front wheel radius (m), > 0"}
-  r_r: {$ref: "#/$defs/positive", description: "rear wheel radius (m), > 0"}
-  rho_f: {$ref: "#/$defs/positive", description: "front torus centre-line radius (m), 0 < rho_f <= r_f"}
-  rho_r: {$ref: "#/$defs/positive", description: "rear torus centre-line radius (m), 0 < rho_r <= r_r"}
-  b_r: {$ref: "#/$defs/any", description: "rear centre of mass ahead of the rear contact (m)"}
-  h_r: {$ref: "#/$defs/positive", description: "rear centre-of-mass height (m), > 0"}
-  e_f: {$ref: "#/$defs/any", description: "front centre of mass ahead of the steering axis (m)"}
-  l_z: {$ref: "#/$defs/any", description: "front centre of mass below Q along the steering axis (m)"}
-  b_q: {$ref: "#/$defs/any", description: "point Q of the steering axis ahead of the rear contact (m)"}
-  h_q: {$ref: "#/$defs/positive", description: "height of Q (m), > 0"}
+  m_f: {$ref: "#/$defs/positive", description: "front assembly mass (kg), > 0", x-kind: mass, x-plausible: [0.5, 1000], x-usual: [3, 80]}
+  m_r: {$ref: "#/$defs/positive", description: "rear assembly mass incl. rider (kg), > 0", x-kind: mass, x-plausible: [5, 1000], x-usual: [30, 500]}
+  I_xf: {$ref: "#/$defs/positive", description: "front inertia about x_f (kg m^2), > 0", x-kind: inertia, x-plausible: [0.001, 100], x-usual: [0.05, 10]}
+  I_yf: {$ref: "#/$defs/positive", description: "front inertia about y_f (kg m^2), > 0", x-kind: inertia, x-plausible: [0.001, 100], x-usual: [0.05, 10]}
+  I_zf: {$ref: "#/$defs/positive", description: "front inertia about the steering axis (kg m^2), > 0", x-kind: inertia, x-plausible: [0.001, 100], x-usual: [0.01, 5]}
+  I_xzf: {$ref: "#/$defs/any", description: "front product of inertia, +integral x_f z_f dm (kg m^2); default 0", x-kind: inertia, x-plausible: [-50, 50], x-usual: [-5, 5]}
+  I_xr: {$ref: "#/$defs/positive", description: "rear roll inertia (kg m^2), > 0", x-kind: inertia, x-plausible: [0.01, 1000], x-usual: [1, 200]}
+  I_yr: {$ref: "#/$defs/positive", description: "rear pitch inertia (kg m^2), > 0", x-kind: inertia, x-plausible: [0.01, 1000], x-usual: [1, 300]}
+  I_zr: {$ref: "#/$defs/positive", description: "rear yaw inertia (kg m^2), > 0", x-kind: inertia, x-plausible: [0.01, 1000], x-usual: [1, 200]}
+  I_xzr: {$ref: "#/$defs/any", description: "rear product of inertia, +integral x z dm, z down (kg m^2)", x-kind: inertia, x-plausible: [-300, 300], x-usual: [-30, 30]}
+  I_wf: {$ref: "#/$defs/nonnegative", description: "front wheel spin inertia (kg m^2), >= 0", x-kind: inertia, x-plausible: [0, 20], x-usual: [0.02, 3]}
+  I_wr: {$ref: "#/$defs/nonnegative", description: "rear wheel spin inertia (kg m^2), >= 0", x-kind: inertia, x-plausible: [0, 20], x-usual: [0.02, 3]}
+  p: {$ref: "#/$defs/positive", description: "wheelbase (m), > 0", x-kind: length, x-plausible: [0.5, 3], x-usual: [0.9, 2]}
+  a_n: {type: number, minimum: -0.5, maximum: 0.5, description: "normal trail (m), between -0.5 and 0.5", x-kind: length, x-plausible: [-0.5, 0.5], x-usual: [0, 0.25]}
+  epsilon_deg: {type: number, minimum: 0, exclusiveMaximum: 90, description: "caster angle (deg), 0 <= caster < 90", x-kind: angle, x-plausible: [0, 89.9], x-usual: [10, 40]}
+  r_f: {$ref: "#/$defs/positive", description: "front wheel radius (m), > 0", x-kind: length, x-plausible: [0.1, 0.6], x-usual: [0.15, 0.45]}
+  r_r: {$ref: "#/$defs/positive", description: "rear wheel radius (m), > 0", x-kind: length, x-plausible: [0.1, 0.6], x-usual: [0.15, 0.45]}
+  rho_f: {$ref: "#/$defs/positive", description: "front torus centre-line radius (m), 0 < rho_f <= r_f", x-kind: length, x-plausible: [0.02, 0.6], x-usual: [0.1, 0.45]}
+  rho_r: {$ref: "#/$defs/positive", description: "rear torus centre-line radius (m), 0 < rho_r <= r_r", x-kind: length, x-plausible: [0.02, 0.6], x-usual: [0.1, 0.45]}
+  b_r: {$ref: "#/$defs/any", description: "rear centre of mass ahead of the rear contact (m)", x-kind: length, x-plausible: [-1, 3], x-usual: [0.1, 1.2]}
+  h_r: {$ref: "#/$defs/positive", description: "rear centre-of-mass height (m), > 0", x-kind: length, x-plausible: [0.05, 2], x-usual: [0.3, 1.2]}
+  e_f: {$ref: "#/$defs/any", description: "front centre of mass ahead of the steering axis (m)", x-kind: length, x-plausible: [-0.5, 0.5], x-usual: [-0.15, 0.15]}
+  l_z: {$ref: "#/$defs/any", description: "front centre of mass below Q along the steering axis (m)", x-kind: length, x-plausible: [-1, 1.5], x-usual: [-0.2, 0.8]}
+  b_q: {$ref: "#/$defs/any", description: "point Q of the steering axis ahead of the rear contact (m)", x-kind: length, x-plausible: [-0.5, 3.5], x-usual: [0.5, 2]}
+  h_q: {$ref: "#/$defs/positive", description: "height of Q (m), > 0", x-kind: length, x-plausible: [0.05, 2], x-usual: [0.3, 1.3]}
+  rider_in_rear: {enum: [stated, assumed], description: "whether the table states that the rider is included in m_r and the rear inertias (stated, the default) or this is assumed (assumed: the vehicle is marked approximate)"}
   accept_triangle_violation: {type: boolean, description: "true to accept published front/rear inertias that violate the triangle inequality (a data defect, reported)"}
-  m_b: {$ref: "#/$defs/positive", description: "rider mass (kg), > 0"}
-  I_xb: {$ref: "#/$defs/positive", description: "rider roll inertia (kg m^2), > 0"}
-  I_yb: {$ref: "#/$defs/positive", description: "rider pitch inertia (kg m^2), > 0"}
-  I_zb: {$ref: "#/$defs/positive", description: "rider yaw inertia (kg m^2), > 0"}
-  b_b: {$ref: "#/$defs/any", description: "rider centre of mass ahead of the rear axle (m)"}
-  h_b: {$ref: "#/$defs/positive", description: "rider centre-of-mass height (m), > 0"}
-  l_b: {$ref: "#/$defs/any", description: "rider lateral offset, to the right (m)"}
-  d1_f: {$ref: "#/$defs/positive", description: "Magic Formula d1, front (1/rad), > 0"}
-  d1_r: {$ref: "#/$defs/positive", description: "Magic Formula d1, rear (1/rad), > 0"}
-  d2_f: {$ref: "#/$defs/positive", description: "Magic Formula d2, front (1/rad), > 0"}
-  d2_r: {$ref: "#/$defs/positive", description: "Magic Formula d2, rear (1/rad), > 0"}
-  d4_f: {$ref: "#/$defs/positive", description: "Magic Formula d4 (peak friction), front, > 0"}
-  d4_r: {$ref: "#/$defs/positive", description: "Magic Formula d4 (peak friction), rear, > 0"}
+  m_b: {$ref: "#/$defs/positive", description: "rider mass (kg), > 0", x-kind: mass, x-plausible: [5, 300], x-usual: [30, 150]}
+  I_xb: {$ref: "#/$defs/positive", description: "rider roll inertia (kg m^2), > 0", x-kind: inertia, x-plausible: [0.01, 100], x-usual: [1, 40]}
+  I_yb: {$ref: "#/$defs/positive", description: "rider pitch inertia (kg m^2), > 0", x-kind: inertia, x-plausible: [0.01, 100], x-usual: [1, 40]}
+  I_zb: {$ref: "#/$defs/positive", description: "rider yaw inertia (kg m^2), > 0", x-kind: inertia, x-plausible: [0.01, 100], x-usual: [0.5, 20]}
+  b_b: {$ref: "#/$defs/any", description: "rider centre of mass ahead of the rear axle (m)", x-kind: length, x-plausible: [-1, 3], x-usual: [0, 1.2]}
+  h_b: {$ref: "#/$defs/positive", description: "rider centre-of-mass height (m), > 0", x-kind: length, x-plausible: [0.05, 2.5], x-usual: [0.5, 1.5]}
+  l_b: {$ref: "#/$defs/any", description: "rider lateral offset, to the right (m)", x-kind: length, x-plausible: [-0.5, 0.5], x-usual: [-0.2, 0.2]}
+  d1_f: {$ref: "#/$defs/positive", description: "Magic Formula d1, front (1/rad), > 0", x-kind: ratio, x-plausible: [0.5, 100], x-usual: [5, 30]}
+  d1_r: {$ref: "#/$defs/positive", description: "Magic Formula d1, rear (1/rad), > 0", x-kind: ratio, x-plausible: [0.5, 100], x-usual: [5, 30]}
+  d2_f: {$ref: "#/$defs/positive", description: "Magic Formula d2, front (1/rad), > 0", x-kind: ratio, x-plausible: [0, 100], x-usual: [0, 30]}
+  d2_r: {$ref: "#/$defs/positive", description: "Magic Formula d2, rear (1/rad), > 0", x-kind: ratio, x-plausible: [0, 100], x-usual: [0, 30]}
+  d4_f: {$ref: "#/$defs/positive", description: "Magic Formula d4 (peak friction), front, > 0", x-kind: ratio, x-plausible: [0.1, 3], x-usual: [0.6, 1.8]}
+  d4_r: {$ref: "#/$defs/positive", description: "Magic Formula d4 (peak friction), rear, > 0", x-kind: ratio, x-plausible: [0.1, 3], x-usual: [0.6, 1.8]}
   d5_f: {$ref: "#/$defs/nonnegative", description: "Magic Formula d5, front, >= 0"}
   d5_r: {$ref: "#/$defs/nonnegative", description: "Magic Formula d5, rear, >= 0"}
   d6_f: {$ref: "#/$defs/nonnegative", description: "Magic Formula d6, front, >= 0"}
@@ -61,18 +62,18 @@ properties:
   d7_r: {$ref: "#/$defs/nonnegative", description: "Magic Formula d7, rear, >= 0"}
   C_f: {type: number, exclusiveMinimum: 1, exclusiveMaximum: 2, description: "Magic Formula shape factor C, front, 1 < C < 2"}
   C_r: {type: number, exclusiveMinimum: 1, exclusiveMaximum: 2, description: "Magic Formula shape factor C, rear, 1 < C < 2"}
-  N0_f: {$ref: "#/$defs/positive", description: "nominal load of the front tyre (N), > 0"}
-  N0_r: {$ref: "#/$defs/positive", description: "nominal load of the rear tyre (N), > 0"}
-  C_phi_f: {$ref: "#/$defs/nonnegative", description: "front camber stiffness / tabled cornering stiffness, >= 0"}
-  C_phi_r: {$ref: "#/$defs/nonnegative", description: "rear camber stiffness / tabled cornering stiffness, >= 0"}
-  C_lambda_scale_f: {$ref: "#/$defs/positive", description: "factor on the front cornering stiffness (camber stiffness kept), > 0"}
-  C_lambda_scale_r: {$ref: "#/$defs/positive", description: "factor on the rear cornering stiffness (camber stiffness kept), > 0"}
-  t0_f: {$ref: "#/$defs/nonnegative", description: "front pneumatic trail at zero slip (m), >= 0"}
-  t0_r: {$ref: "#/$defs/nonnegative", description: "rear pneumatic trail at zero slip (m), >= 0"}
-  M1_f: {$ref: "#/$defs/nonnegative", description: "front twisting-torque coefficient M1/N (m/rad), >= 0"}
-  M1_r: {$ref: "#/$defs/nonnegative", description: "rear twisting-torque coefficient M1/N (m/rad), >= 0"}
-  lambda_max_f: {$ref: "#/$defs/positive", description: "front slip limit (rad), > 0"}
-  lambda_max_r: {$ref: "#/$defs/positive", description: "rear slip limit (rad), > 0"}
-  mu_f: {$ref: "#/$defs/nonnegative", description: "front rolling-resistance coefficient S_f/N_f, >= 0"}
-  f_w_f: {$ref: "#/$defs/nonnegative", description: "front rolling-resistance offset / radius, >= 0"}
-  f_w_r: {$ref: "#/$defs/nonnegative", description: "rear rolling-resistance offset / radius, >= 0"}
+  N0_f: {$ref: "#/$defs/positive", description: "nominal load of the front tyre (N), > 0", x-kind: force, x-plausible: [10, 20000], x-usual: [50, 5000]}
+  N0_r: {$ref: "#/$defs/positive", description: "nominal load of the rear tyre (N), > 0", x-kind: force, x-plausible: [10, 20000], x-usual: [50, 5000]}
+  C_phi_f: {$ref: "#/$defs/nonnegative", description: "front camber stiffness / tabled cornering stiffness, >= 0", x-kind: ratio, x-plausible: [0, 2], x-usual: [0, 0.3]}
+  C_phi_r: {$ref: "#/$defs/nonnegative", description: "rear camber stiffness / tabled cornering stiffness, >= 0", x-kind: ratio, x-plausible: [0, 2], x-usual: [0, 0.3]}
+  C_lambda_scale_f: {$ref: "#/$defs/positive", description: "factor on the front cornering stiffness (camber stiffness kept; the perturbation study C_lambda_f scales C_phi_f with it, thesis 4-3-6), > 0", x-kind: ratio, x-plausible: [0.05, 20], x-usual: [0.3, 3]}
+  C_lambda_scale_r: {$ref: "#/$defs/positive", description: "factor on the rear cornering stiffness (camber stiffness kept; the perturbation study C_lambda_r scales C_phi_r with it, thesis 4-3-6), > 0", x-kind: ratio, x-plausible: [0.05, 20], x-usual: [0.3, 3]}
+  t0_f: {$ref: "#/$defs/nonnegative", description: "front pneumatic trail at zero slip (m), >= 0", x-kind: length, x-plausible: [0, 0.1], x-usual: [0, 0.05]}
+  t0_r: {$ref: "#/$defs/nonnegative", description: "rear pneumatic trail at zero slip (m), >= 0", x-kind: length, x-plausible: [0, 0.1], x-usual: [0, 0.05]}
+  M1_f: {$ref: "#/$defs/nonnegative", description: "front twisting-torque coefficient M1/N (m/rad), >= 0", x-kind: length, x-plausible: [0, 0.5], x-usual: [0, 0.1]}
+  M1_r: {$ref: "#/$defs/nonnegative", description: "rear twisting-torque coefficient M1/N (m/rad), >= 0", x-kind: length, x-plausible: [0, 0.5], x-usual: [0, 0.1]}
+  lambda_max_f: {$ref: "#/$defs/positive", description: "front slip limit (rad), > 0", x-kind: slip, x-plausible: [0.005, 0.6], x-usual: [0.02, 0.3]}
+  lambda_max_r: {$ref: "#/$defs/positive", description: "rear slip limit (rad), > 0", x-kind: slip, x-plausible: [0.005, 0.6], x-usual: [0.02, 0.3]}
+  mu_f: {$ref: "#/$defs/nonnegative", description: "front rolling-resistance coefficient S_f/N_f, >= 0", x-kind: ratio, x-plausible: [0, 0.3], x-usual: [0, 0.05]}
+  f_w_f: {$ref: "#/$defs/nonnegative", description: "front rolling-resistance offset / radius, >= 0", x-kind: ratio, x-plausible: [0, 0.3], x-usual: [0, 0.05]}
+  f_w_r: {$ref: "#/$defs/nonnegative", description: "rear rolling-resistance offset / radius, >= 0", x-kind: ratio, x-plausible: [0, 0.3], x-usual: [0, 0.05]}

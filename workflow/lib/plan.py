@@ -40,6 +40,7 @@ class Variant:
     config_key: str             # where the config asked for it (for error messages)
     studies: list = field(default_factory=list)
     notes: list = field(default_factory=list)
+    approximations: list = field(default_factory=list)   # solver Vehicle.approximations
 
     def solve_job(self) -> dict:
         """What the solve job needs, and nothing else, so a label change reruns no solve."""
@@ -51,7 +52,8 @@ class Variant:
         return {"id": self.id, "study": self.study, "studies": self.studies,
                 "vehicle": self.vehicle, "label": self.label, "spec": self.spec,
                 "bank_deg": self.bank_deg, "geometry": self.geometry,
-                "equations": self.equations, "notes": self.notes}
+                "equations": self.equations, "notes": self.notes,
+                "approximations": self.approximations}
 
 
 @dataclass
@@ -319,6 +321,7 @@ class _Builder:
                 raise InputError(f"{exc} (variant '{vid}' from {self.file} key "
                                  f"'{v.config_key}')") from None
             v.notes = [str(n) for n in built.notes]
+            v.approximations = list(getattr(built, "approximations", ()))
 
 
 def _load_vehicles(vehicles_dir, config_file) -> dict:

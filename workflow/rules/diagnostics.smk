@@ -46,3 +46,26 @@ rule limits_table:
         runtime=10,
     script:
         "../scripts/limits_table.py"
+
+
+# Issue 15: N0 and phi10 under each printed calibration target; the Q placement of GTR / Venox.
+rule calibration_table:
+    input:
+        vehicles=sorted(VEHICLE_FILES.values()),
+        solver=SOLVER_SOURCES,
+        lib=MAPLIB,
+    output:
+        calibration="results/tables/calibration.csv",
+        q_placement="results/tables/q_placement.csv",
+    params:
+        vehicles=VEHICLE_FILES,
+    conda:
+        ENV
+    log:
+        "results/logs/calibration_table.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=15,
+    script:
+        "../scripts/calibration_table.py"

@@ -102,7 +102,7 @@ properties:
         type: array
         items:
           type: string
-          enum: [p, epsilon, a_n, r_f, r_r, m_f, m_r, C_lambda_f, C_lambda_r]
+          enum: [p, epsilon, a_n, r_f, r_r, m_f, m_r, C_lambda_f, C_lambda_r, C_lambda_f_decoupled, C_lambda_r_decoupled]
         uniqueItems: true
       factors:
         type: array
@@ -111,7 +111,7 @@ properties:
       extra_factors:
         type: object
         propertyNames:
-          enum: [p, epsilon, a_n, r_f, r_r, m_f, m_r, C_lambda_f, C_lambda_r]
+          enum: [p, epsilon, a_n, r_f, r_r, m_f, m_r, C_lambda_f, C_lambda_r, C_lambda_f_decoupled, C_lambda_r_decoupled]
         additionalProperties:
           type: array
           items: {$ref: "#/definitions/positive"}
