@@ -5,7 +5,6 @@ rule reproduction_table:
     input:
         vehicles=sorted({rec["vehicle_file"] for rec in REPRODUCTION.values()}),
         solver=SOLVER_SOURCES,
-        lib=MAPLIB,
     output:
         table="results/tables/reproduction.csv",
         meta="results/tables/reproduction.meta.json",
@@ -53,7 +52,6 @@ rule calibration_table:
     input:
         vehicles=sorted(VEHICLE_FILES.values()),
         solver=SOLVER_SOURCES,
-        lib=MAPLIB,
     output:
         calibration="results/tables/calibration.csv",
         q_placement="results/tables/q_placement.csv",
@@ -63,6 +61,8 @@ rule calibration_table:
         ENV
     log:
         "results/logs/calibration_table.log",
+    # needs no solve: start it early so it overlaps the solves
+    priority: 30
     threads: 1
     resources:
         mem_mb=1000,

@@ -8,25 +8,23 @@ axis (our default) and at the tabled b_q (the appendix program), and the share o
 difference between our model and the thesis's program that the Q placement explains.
 """
 
-import maplib as lib
-
-lib.use_workdir_solver()
-
-from solver.calibration import CALIBRATION_COLUMNS, CALIBRATION_VEHICLE, calibration_rows  # noqa: E402
-from solver.reproduction import Q_PLACEMENT_COLUMNS, program_nominal_load, q_placement_rows  # noqa: E402
-from solver.vehicle import load_vehicle  # noqa: E402
+from solver.calibration import CALIBRATION_COLUMNS, CALIBRATION_VEHICLE, calibration_rows
+from solver.io import write_rows
+from solver.reproduction import Q_PLACEMENT_COLUMNS, program_nominal_load, q_placement_rows
+from solver.vehicle import load_vehicle
 
 
 def main(inputs, outputs, params):
-    vehicles = {vid: load_vehicle(path) for vid, path in sorted(params["vehicles"].items())}
+    """params.vehicles: id -> vehicle file of the run (inputs.vehicles, the same files)."""
+    vehicles = {vid: load_vehicle(path) for vid, path in sorted(params.vehicles.items())}
     rows = calibration_rows(vehicles)
-    lib.write_csv(outputs["calibration"], CALIBRATION_COLUMNS,
-                  [[r[c] for c in CALIBRATION_COLUMNS] for r in rows], digits=6)
+    write_rows(outputs.calibration, CALIBRATION_COLUMNS,
+               [[r[c] for c in CALIBRATION_COLUMNS] for r in rows])
     n0 = (program_nominal_load(vehicles[CALIBRATION_VEHICLE])
           if CALIBRATION_VEHICLE in vehicles else float("nan"))
     rows = q_placement_rows(vehicles, n0)
-    lib.write_csv(outputs["q_placement"], Q_PLACEMENT_COLUMNS,
-                  [[r[c] for c in Q_PLACEMENT_COLUMNS] for r in rows], digits=6)
+    write_rows(outputs.q_placement, Q_PLACEMENT_COLUMNS,
+               [[r[c] for c in Q_PLACEMENT_COLUMNS] for r in rows])
 
 
 if __name__ == "__main__":
