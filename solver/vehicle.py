@@ -33,6 +33,11 @@ UNIT_SLIPS = {
 }
 UNITS = {"length": "m", "mass": "kg", "inertia": "kg m^2", "force": "N", "angle": "deg",
          "slip": "rad", "ratio": ""}
+MAX_VEHICLE_FILE_BYTES = 100_000
+# accept_triangle_violation covers the front tensor only, and a violation (largest principal
+# moment minus the sum of the other two) of at most this fraction of the largest moment: the
+# published front tensors violate it by 3.9 % (Grand King), 2.4 % (Venox) and 7.9 % (Choinori).
+TRIANGLE_TOLERANCE = 0.10
 RIDER_KEYS = ("m_b", "I_xb", "I_yb", "I_zb", "b_b", "h_b", "l_b")
 VEHICLE_ID = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_.-]*$")
 
@@ -174,24 +179,80 @@ def resolve_vehicle_path(spec, search_dirs=None) -> Path:
                      f"(known: {', '.join(known) or 'none'})")
 
 
-def load_vehicle(spec) -> Vehicle:
-    """Read, validate and complete one vehicle file (id or path)."""
-    path = resolve_vehicle_path(spec)
-    if not VEHICLE_ID.match(path.stem):
-        raise InputError(f"{path}: file id {path.stem!r} has characters unsafe in a path; "
-                         "expected letters, digits, '_', '-' or '.' only")
+class _UniqueKeyLoader(yaml.SafeLoader):
+    """YAML's safe loader, but a key written twice in one mapping is an error naming both
+    lines (plain YAML keeps the last value silently)."""
+
+    def construct_mapping(self, node, deep=False):
+        seen = {}
+        for key_node, _ in node.value:
+            key = self.construct_object(key_node, deep=True)
+            try:
+                first = seen.get(key)
+            except TypeError:          # an unhashable key: let YAML report it
+                continue
+            line = key_node.start_mark.line + 1
+            if first is not None:
+                raise _DuplicateKey(f"key {key!r} appears twice, at lines {first} and {line}; "
+                                    "expected each key once")
+            seen[key] = line
+        return super().construct_mapping(node, deep=deep)
+
+
+class _DuplicateKey(yaml.YAMLError):
+    pass
+
+
+def parse_vehicle_text(data: bytes, source) -> object:
+    """The YAML document of a vehicle file's bytes; one-line InputError when it is not one."""
+    if len(data) > MAX_VEHICLE_FILE_BYTES:
+        raise InputError(f"{source}: {len(data)} bytes; expected a vehicle file of at most "
+                         f"{MAX_VEHICLE_FILE_BYTES // 1000} kB (a few dozen key: value lines)")
     try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise InputError(f"{path}: cannot read ({exc.strerror})") from None
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = data[:exc.start].count(b"\n") + 1
+        raise InputError(f"{source}: byte 0x{data[exc.start]:02x} at line {line} is not UTF-8 "
+                         "text; expected a UTF-8 YAML file") from None
+    if "\x00" in text:
+        line = text[:text.index("\x00")].count("\n") + 1
+        raise InputError(f"{source}: NUL byte at line {line}; expected a YAML text file")
     try:
-        data = yaml.safe_load(text)
+        return yaml.load(text, Loader=_UniqueKeyLoader)   # noqa: S506 (a SafeLoader subclass)
+    except _DuplicateKey as exc:
+        raise InputError(f"{source}: {exc}") from None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
         problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
-        raise InputError(f"{path}: YAML syntax error{where}: {problem}") from None
-    return vehicle_from_mapping(data, source=str(path))
+        raise InputError(f"{source}: YAML syntax error{where}: {problem}") from None
+    except RecursionError:
+        raise InputError(f"{source}: YAML nested too deeply; expected a flat mapping of thesis "
+                         "symbols to numbers") from None
+
+
+def read_vehicle_file(path) -> tuple[dict, Vehicle]:
+    """The one vehicle loader (CLI, pipeline, studies): a file's mapping as written and the
+    validated Vehicle. Every problem is one InputError line naming the file (and the key)."""
+    path = Path(path)
+    if not VEHICLE_ID.match(path.stem):
+        raise InputError(f"{path}: file id {path.stem!r} has characters unsafe in a path; "
+                         "expected letters, digits, '_', '-' or '.' only")
+    try:
+        size = path.stat().st_size
+        if size > MAX_VEHICLE_FILE_BYTES:
+            raise InputError(f"{path}: {size} bytes; expected a vehicle file of at most "
+                             f"{MAX_VEHICLE_FILE_BYTES // 1000} kB (a few dozen key: value lines)")
+        data = path.read_bytes()
+    except OSError as exc:
+        raise InputError(f"{path}: cannot read ({exc.strerror})") from None
+    mapping = parse_vehicle_text(data, path)
+    return mapping, vehicle_from_mapping(mapping, source=str(path))
+
+
+def load_vehicle(spec) -> Vehicle:
+    """Read, validate and complete one vehicle file (id or path)."""
+    return read_vehicle_file(resolve_vehicle_path(spec))[1]
 
 
 def vehicle_from_mapping(data, source="<memory>") -> Vehicle:
@@ -199,6 +260,11 @@ def vehicle_from_mapping(data, source="<memory>") -> Vehicle:
     if not isinstance(data, dict):
         raise InputError(f"{source}: expected a mapping of thesis symbols to numbers, "
                          f"got {type(data).__name__}")
+    for key in data:
+        if not isinstance(key, str):
+            raise InputError(f"{source}: key {_short(key)} is not text "
+                             f"({type(key).__name__}); expected thesis symbols (text keys such "
+                             "as m_f) mapped to numbers")
     data, estimated = fill_estimates(data, source)
     schema = _schema()
     for key, value in data.items():
@@ -259,6 +325,12 @@ def _check_magnitudes(data, schema, source):
     return unusual
 
 
+def _short(value, limit=60):
+    """repr of a value for a one-line message, cut to `limit` characters."""
+    text = repr(value)
+    return text if len(text) <= limit else text[:limit - 3] + "..."
+
+
 def _schema_message(error, source, schema):
     if error.validator == "additionalProperties":
         allowed = set(schema["properties"])
@@ -266,14 +338,20 @@ def _schema_message(error, source, schema):
         key = unknown[0] if unknown else "?"
         close = [k for k in sorted(allowed) if k.lower() == key.lower()]
         hint = f" (did you mean {close[0]!r}?)" if close else ""
-        return (f"{source}: unknown key {key!r}{hint}; expected only the thesis symbols of the "
-                "vehicle schema")
+        return (f"{source}: unknown key {_short(key)}{hint}; expected only the thesis symbols "
+                "of the vehicle schema")
     if error.validator == "required":
         missing = error.message.split("'")[1] if "'" in error.message else error.message
         return f"{source}: missing required key {missing!r}: {_expected(schema, missing)}"
     key = error.path[0] if error.path else "?"
-    return (f"{source}: key {key!r}: value {error.instance!r} is not allowed; "
+    return (f"{source}: key {key!r}: value {_short(error.instance)} is not allowed; "
             f"expected {_expected(schema, key)}")
+
+
+def _triangle_violation(body):
+    """(c - a - b) / c for principal moments a <= b <= c: > 0 when the inequality fails."""
+    a, b, c = np.linalg.eigvalsh(0.5 * (body.inertia_array + body.inertia_array.T))
+    return (c - a - b) / c
 
 
 def _check_consistency(p, source):
@@ -295,8 +373,13 @@ def _check_consistency(p, source):
     for label, keys, body in (("front", "I_xf, I_yf, I_zf, I_xzf", front),
                               ("rear", "I_xr, I_yr, I_zr, I_xzr", rear)):
         problems = [q for q in physical_problems(body) if "inertia" in q or "moments" in q]
-        if p["accept_triangle_violation"]:
-            problems = [q for q in problems if "triangle" not in q]
+        if p["accept_triangle_violation"] and label == "front":
+            problems = [q for q in problems if "triangle" not in q
+                        or _triangle_violation(body) > TRIANGLE_TOLERANCE]
+            problems = [q if "triangle" not in q else
+                        f"{q} by {_triangle_violation(body):.1%} of the largest moment, more "
+                        f"than the {TRIANGLE_TOLERANCE:.0%} accept_triangle_violation covers"
+                        for q in problems]
         if problems:
             raise InputError(f"{source}: keys {keys}: the {label} inertia is unphysical: "
                              f"{problems[0]}; expected a positive-definite tensor obeying the "

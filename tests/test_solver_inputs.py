@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from solver import InputError, load_vehicle
+from solver import InputError, load_vehicle, vehicle_from_mapping
 from solver.variants import build_variant
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -47,6 +47,12 @@ BAD_VEHICLES = {
     "triangle": (_edited(I_xr=10.0, I_yr=30.0, I_zr=10.0, I_xzr=0.0,
                          I_yf=1.8, accept_triangle_violation=_DROP),
                  ["I_xr, I_yr, I_zr", "10, 10, 30 kg m^2 violate the triangle inequality"]),
+    "rear triangle even with the key": (
+        _edited(I_xr=1.0, I_yr=1.0, I_zr=50.0, I_xzr=0.0),
+        ["I_xr, I_yr, I_zr", "rear inertia", "1, 1, 50 kg m^2 violate the triangle inequality"]),
+    "front triangle beyond the tolerance": (
+        _edited(I_xf=1.0, I_yf=2.0, I_zf=0.5),
+        ["I_xf, I_yf, I_zf", "by 25.0% of the largest moment", "the 10% accept_triangle"]),
     "not positive definite": (_edited(I_xr=1.0, I_yr=30.0, I_zr=1.0, I_xzr=5.0),
                               ["I_xr, I_yr, I_zr", "not positive definite"]),
     "negative crown": (_edited(rho_f=0.4), ["key 'rho_f'", "0.4", "exceeds r_f", "crown"]),
@@ -72,6 +78,22 @@ def test_bad_vehicle_file_is_rejected_clearly(tmp_path, case):
     assert "\n" not in message
     for fragment in fragments:
         assert fragment in message, (fragment, message)
+
+
+@pytest.mark.parametrize("violation, accepted", [(0.039, True), (0.079, True), (0.099, True),
+                                                 (0.101, False), (0.3, False)])
+def test_triangle_exemption_covers_front_violations_up_to_ten_per_cent(violation, accepted):
+    # principal moments a, b, c = a + b + violation * c with the published-data key
+    a, b = 1.5, 0.4
+    c = (a + b) / (1 - violation)
+    data = _edited(I_xf=a, I_zf=b, I_yf=c)
+    if accepted:
+        assert vehicle_from_mapping(data)["I_yf"] == c
+        with pytest.raises(InputError, match="front inertia is unphysical"):
+            vehicle_from_mapping(_edited(I_xf=a, I_zf=b, I_yf=c, accept_triangle_violation=_DROP))
+    else:
+        with pytest.raises(InputError, match=f"by {violation:.1%} of the largest moment"):
+            vehicle_from_mapping(data)
 
 
 def test_yaml_syntax_error_names_the_line(tmp_path):
