@@ -48,14 +48,21 @@ def test_exact_upright_contact_is_the_wheelbase(gk):
     assert geom.Q[0, 0] == pytest.approx(gk["b_q"], abs=1e-3)
 
 
-def test_appendix_equations_flip_the_tyre_moment_part(gk):
-    printed = solve(gk, roll_deg=15.0, radius_m=30.0).record(0)
-    appendix = solve(gk, roll_deg=15.0, radius_m=30.0, equations="appendix").record(0)
-    # the appendix also feeds the roll to the front tyre, so the states differ slightly;
-    # the tyre-moment part changes sign, the rest stays close
-    assert np.sign(appendix["tau_tyre_moment"]) == -np.sign(printed["tau_tyre_moment"])
-    assert appendix["tau_normal"] == pytest.approx(printed["tau_normal"], rel=0.05)
-    assert appendix["speed_kmh"] == pytest.approx(printed["speed_kmh"], rel=0.02)
+@pytest.mark.parametrize("equations, sign", [("printed", 1.0), ("appendix", -1.0)])
+def test_tyre_moment_part_is_the_printed_one_or_its_appendix_sign(gk, equations, sign):
+    """(3.41) written out at the returned state (thesis geometry, mu = 0); the appendix program
+    has the opposite sign. The front camber it feeds the tyre is checked in test_solver_truth."""
+    r = solve(gk, roll_deg=15.0, radius_m=30.0, geometry="thesis", equations=equations).record(0)
+    v = gk.params
+    c, s = np.cos, np.sin
+    eps, phi = np.radians(v["epsilon_deg"]), np.radians(r["roll_deg"])
+    D, beta = np.radians(r["kinematic_steer_deg"]), np.radians(r["front_camber_deg"])
+    lam_f = np.radians(r["slip_front_deg"])
+    M_yf = -v["f_w_f"] * v["r_f"] * r["N_f"]
+    M_zf = -v["t0_f"] * (1 - lam_f / v["lambda_max_f"]) * r["F_f"] - v["M1_f"] * r["N_f"] * beta
+    printed = M_yf * (s(D) * s(eps) + c(D) * c(eps) * s(phi)) - M_zf * c(eps) * c(phi)
+    assert r["tau_tyre_moment"] == pytest.approx(sign * printed, rel=1e-10)
+    assert abs(printed) > 0.1
 
 
 def test_rear_d0_typo_inflates_rear_slip_by_the_load_ratio(gk):

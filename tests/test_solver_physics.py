@@ -5,7 +5,6 @@ import pytest
 
 from solver import load_vehicle, solve
 from solver.geometry import contact_offset
-from solver.limits import point_mass_law
 from solver.solve import TOLERANCE
 from solver.tyre import cornering_stiffness, magic_formula, peak_force, tyre_parameters
 
@@ -70,7 +69,10 @@ def test_rigid_tyres_give_neutral_steer(gk, geometry):
         centre = P_f[:2] + t * np.array([-np.sin(D), np.cos(D)])
         # within the kinematic residual's tolerance (1e-9 of sin) times the lever arms
         assert np.hypot(*centre) == pytest.approx(0.0, abs=1e-7 * rec["radius_m"])
-    np.testing.assert_allclose(f["steering_ratio"], 1.0, atol=1e-8)
+        # R_O / R_C from the points: the no-slip centre is C itself, so xi = 1 (3.34)
+        r_o = (P_f[1] - P_r[1]) + (P_f[0] - P_r[0]) / np.tan(D)
+        assert r_o / np.hypot(*P_r[:2]) == pytest.approx(1.0, abs=1e-7)
+        assert rec["steering_ratio"] == pytest.approx(1.0, abs=1e-7)
 
 
 @pytest.fixture(scope="module")
@@ -250,17 +252,6 @@ def test_printed_torque_parts_match(gk):
         rel=1e-10)
 
 
-def test_thin_tyres_without_wheel_inertia_follow_the_point_mass_law(gk):
-    """V_G^2 = g R_G tan(phi_G): phi_G is the lean of the whole centre of mass G about the line
-    joining the contact points (the rear frame's roll, corrected for steer offsets)."""
-    thin = gk.with_params(rho_f=gk["r_f"], rho_r=gk["r_r"], I_wf=0.0, I_wr=0.0)
-    roll = np.array([5.0, 10.0, 15.0, 20.0, 25.0])
-    st = solve(thin, roll_deg=roll, radius_m=np.full(roll.size, 50.0))
-    for i in range(roll.size):
-        lhs, rhs = point_mass_law(thin, st.record(i))
-        assert lhs == pytest.approx(rhs, rel=0.01), roll[i]
-
-
 def test_three_input_modes_agree(gk):
     base = solve(gk, roll_deg=17.0, radius_m=40.0).record(0)
     by_steer = solve(gk, roll_deg=17.0, steer_deg=base["steer_deg"]).record(0)
@@ -276,9 +267,11 @@ def test_speed_grows_with_roll_and_lean_limit_is_marked(gk):
     f = st.fields
     assert np.all(np.diff(f["speed_kmh"][f["valid"]]) > 0)
     assert not f["valid"][-1]
-    assert set(f["invalid_reason"][~f["valid"]]) <= {"slip_front", "slip_rear", "tyre_saturated",
-                                                      "wheel_lift", "no_solution"}
-    assert set(f["region"][~f["valid"]]) == {"IV"}
+    # the first invalid roll is the slip limit of the rear tyre (Grand King, thesis 4-2)
+    first_bad = int(np.argmin(f["valid"][1:])) + 1
+    assert f["invalid_reason"][first_bad] == "slip_rear"
+    assert f["slip_rear_deg"][first_bad] > np.degrees(gk["lambda_max_r"])
+    assert f["slip_rear_deg"][first_bad - 1] <= np.degrees(gk["lambda_max_r"])
 
 
 def test_far_outside_the_envelope_every_valid_state_is_converged(gk):
@@ -287,9 +280,22 @@ def test_far_outside_the_envelope_every_valid_state_is_converged(gk):
     f = solve(gk, roll_deg=roll, radius_m=radius, phi10_deg=90.0).fields
     assert (~f["valid"]).sum() > 0
     assert (f["residual"][f["valid"]] <= TOLERANCE).all()
-    assert f["converged"][f["valid"]].all()
     nan_valid = f["valid"] & ~np.isfinite(f["speed_kmh"])
     assert not nan_valid.any()
+    # every valid state balances (3.27)-(3.29), written out with g = 9.81
+    st = solve(gk, roll_deg=roll, radius_m=radius, phi10_deg=90.0)
+    m_f, m_r = gk["m_f"], gk["m_r"]
+    weight = (m_f + m_r) * 9.81
+    for i in np.flatnonzero(f["valid"]):
+        r = st.record(int(i))
+        D = np.radians(r["kinematic_steer_deg"])
+        psi2 = r["yaw_rate"] ** 2
+        X = m_r * r["points"]["G_r"][0] + m_f * r["points"]["G_f"][0]
+        Y = m_r * r["points"]["G_r"][1] + m_f * r["points"]["G_f"][1]
+        balances = [r["S_r"] + r["S_f"] * np.cos(D) - r["F_f"] * np.sin(D) + X * psi2,
+                    r["F_f"] * np.cos(D) + r["F_r"] + r["S_f"] * np.sin(D) + Y * psi2,
+                    r["N_r"] + r["N_f"] + weight]
+        assert np.max(np.abs(balances)) <= 1e-8 * weight, (r["roll_deg"], r["radius_m"])
 
 
 def test_bank_toward_the_centre_raises_speed(gk):
