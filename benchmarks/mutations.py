@@ -87,7 +87,7 @@ MUTATIONS = (
     Mutation("speed beyond grip: slip limits not checked", "solver/states.py",
              '("slip_rear", np.abs(st["lam_r"]) > problem.tr["lambda_max"]),',
              '("slip_rear", np.abs(st["lam_r"]) > 10 * problem.tr["lambda_max"]),',
-             (TRUTH, "-k", "invalid_reason or beyond_grip"), "listed"),
+             (TRUTH, "-k", "invalid_reason or beyond_grip or slip_limit"), "listed"),
     Mutation("cli state ignores --equations", "solver/cli.py",
              "speed_kmh=args.speed, bank_deg=args.bank, geometry=args.geometry,\n"
              "                   equations=args.equations)",

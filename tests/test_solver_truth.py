@@ -132,6 +132,20 @@ def test_each_invalid_reason_from_a_state_built_for_it(gk):
     assert _state(gk.with_params(**loose), roll_deg=15.0, radius_m=30.0)["valid"]
 
 
+@pytest.mark.parametrize("wheel, reason", [("r", "slip_rear"), ("f", "slip_front")])
+def test_slip_limit_is_exactly_lambda_max(gk, wheel, reason):
+    # lambda_max set 5 % below / above the slip the state needs: invalid / valid (lambda_max
+    # also shortens the pneumatic trail, which moves the slip far less than 5 %)
+    key = "slip_rear_deg" if wheel == "r" else "slip_front_deg"
+    slip = math.radians(_state(gk, roll_deg=15.0, radius_m=30.0)[key])
+    other = {f"lambda_max_{'f' if wheel == 'r' else 'r'}": 1.0}
+    tight = _state(gk.with_params(**{f"lambda_max_{wheel}": 0.95 * slip}, **other),
+                   roll_deg=15.0, radius_m=30.0)
+    loose = _state(gk.with_params(**{f"lambda_max_{wheel}": 1.05 * slip}, **other),
+                   roll_deg=15.0, radius_m=30.0)
+    assert tight["invalid_reason"] == reason and loose["valid"]
+
+
 def test_tyre_saturation_criterion_past_the_peak():
     """Newton converges on the rising branch, so no solved state reaches the peak: the
     criterion C arctan|x| > pi/2 (or no peak force left) is checked on its own."""
