@@ -155,7 +155,8 @@ def test_tyre_saturation_criterion_past_the_peak():
           "D_f": np.array([1.0, 1.0, 1.0, np.nan]), "arg_r": np.array([0.1, 0.1, -1.01 * peak,
                                                                       0.1]),
           "D_r": np.ones(4)}
-    problem = SimpleNamespace(options=SimpleNamespace(tyres="magic_formula"), tf=tyre, tr=tyre)
+    problem = SimpleNamespace(options=SimpleNamespace(tyres="magic_formula"),
+                              c={"tyre_f": tyre, "tyre_r": tyre})
     assert _saturated(st, problem).tolist() == [False, True, True, True]
 
 
