@@ -5,10 +5,11 @@ fixed on one published case; every other published figure is then a prediction.
 
 The rule (`default_nominal_load`): N0, front = rear, such that Grand King's phi10 under the
 default model options (`solver.solve.Options`: exact geometry, printed equations) equals
-24.4 deg, the value chapter 4 prints twice (sections 4-2 and 4-3, Table 4-13's reference row);
-chapter 5 prints 23.5 deg once (section 5-1, on Figure 5-3), see CALIBRATION_TARGETS. The
-stored default `TYRE_DEFAULTS["N0_f"]` is this value rounded to N0_ROUNDING_N; the test suite
-recomputes the rule and checks it. `python -m solver.calibration` prints the rule's result.
+24.4 deg, the value chapter 4 prints throughout (Table 4-6, the 4-3 text and the reference rows
+of Tables 4-7 to 4-15); chapter 5 prints 23.5 deg once (section 5-1, on Figure 5-3), see
+CALIBRATION_TARGETS. The stored default `TYRE_DEFAULTS["N0_f"]` is this value rounded to
+N0_ROUNDING_N; the test suite recomputes the rule and checks it. `python -m solver.calibration`
+prints the rule's result.
 """
 
 from __future__ import annotations
@@ -20,10 +21,9 @@ from .states import phi10
 CALIBRATION_VEHICLE = "grand_king"
 # Every value the thesis prints for the calibration case; the first is the one calibrated on.
 CALIBRATION_TARGETS = (
-    {"case": "calibrated", "source": "thesis 4-2 and Table 4-13 (printed twice)",
+    {"case": "calibrated", "source": "Table 4-6, 4-3 text and Tables 4-7 to 4-15",
      "phi10_deg": 24.4},
-    {"case": "alternative", "source": "thesis 5-1, text on Figure 5-3 (printed once)",
-     "phi10_deg": 23.5},
+    {"case": "alternative", "source": "5-1 text on Figure 5-3", "phi10_deg": 23.5},
 )
 CALIBRATION_PHI10_DEG = CALIBRATION_TARGETS[0]["phi10_deg"]
 N0_ROUNDING_N = 0.1     # the stored default is the rule's value rounded to this step

@@ -128,3 +128,60 @@ def test_a_second_run_in_the_same_directory_stops_at_the_lock(tiny_run, tmp_path
     # nothing corrupted: the first run's tables are those of an undisturbed run
     assert tables(wd) == tables(tiny_run)
     assert "Directory cannot be locked" in (REPO / "README.md").read_text()
+
+
+# ---------------------------------------------------------------- values and verdicts (issue 15)
+def _label(row, phi10_deg):
+    """SPEC section 3's regions, written out from a map row."""
+    if row["valid"] != "True" or float(row["roll_deg"]) > phi10_deg + 1e-9:
+        return "IV"
+    steer, tau, xi = (float(row[k]) for k in ("steer_deg", "steering_torque", "steering_ratio"))
+    if steer > 0:
+        return "I'" if xi < 1 else ("I" if tau < 0 else "II")
+    return "III" if tau > 0 else "I''"
+
+
+def test_region_labels_and_counts_follow_the_definition(tiny_run):
+    phi10_deg = json.loads((tiny_run / "results/lines/grand_king.json").read_text())["phi10_deg"]
+    rows = read_csv(tiny_run / "results/maps/grand_king.csv")
+    labels = [_label(r, phi10_deg) for r in rows]
+    assert [r["region"] for r in rows] == labels
+    counts = {r["name"]: int(r["count"]) for r in read_csv(
+        tiny_run / "results/tables/regions_grand_king.csv") if r["kind"] == "region"}
+    assert counts == {name: labels.count(name) for name in counts}
+    assert counts["I"] > 0 and counts["IV"] > 0
+
+
+def test_validation_values_are_the_solver_values(tiny_run):
+    sys.path.insert(0, str(tiny_run))
+    try:
+        from solver import load_vehicle, phi10
+        rows = {r["case"]: r for r in read_csv(tiny_run / "results/tables/validation.csv")}
+        gtr = load_vehicle(tiny_run / "config/test/vehicles/gtr.yaml")
+        assert float(rows["phi10 GTR"]["ours"]) == pytest.approx(phi10(gtr), abs=1e-3)
+    finally:
+        sys.path.remove(str(tiny_run))
+    # the calibration case holds through the pipeline; GTR disagrees (thesis 19.4)
+    assert float(rows["phi10 Grand King"]["ours"]) == pytest.approx(24.4, abs=0.02)
+    assert float(rows["phi10 GTR"]["ours"]) - 19.4 > 3.0
+    for r in rows.values():      # the table's 6 significant digits
+        if r["ours"] and r["difference"] and r["thesis"].replace(".", "").isdigit():
+            assert float(r["difference"]) == pytest.approx(float(r["ours"]) - float(r["thesis"]),
+                                                           rel=1e-5, abs=1e-4), r["case"]
+
+
+def test_bank_toward_the_centre_raises_every_shared_speed_and_the_verdict_follows(tiny_run):
+    flat = {(r["roll_deg"], r["radius_m"]): r for r in read_csv(
+        tiny_run / "results/maps/grand_king.csv")}
+    bank = {(r["roll_deg"], r["radius_m"]): r for r in read_csv(
+        tiny_run / "results/maps/grand_king-bank10.csv")}
+    shared = [k for k in flat if k in bank and flat[k]["valid"] == bank[k]["valid"] == "True"]
+    assert shared
+    for k in shared:
+        if float(k[0]) > 0:
+            assert float(bank[k]["speed_kmh"]) > float(flat[k]["speed_kmh"]), k
+    mean_dtau = np.mean([float(bank[k]["steering_torque"]) - float(flat[k]["steering_torque"])
+                         for k in shared])
+    camber = {r["variant"]: r for r in read_csv(tiny_run / "results/tables/camber.csv")}
+    assert camber["grand_king-bank10"]["torque"] == ("up" if mean_dtau > 0 else "down")
+    assert int(camber["grand_king-bank10"]["shared_valid_states"]) == len(shared)
