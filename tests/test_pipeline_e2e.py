@@ -81,7 +81,8 @@ def test_lines_and_regions(tiny_run):
 def test_validation_covers_every_published_row(tiny_run):
     thesis = yaml.safe_load((REPO / "workflow/resources/thesis_values.yaml").read_text())
     rows = read_csv(tiny_run / "results/tables/validation.csv")
-    assert list(rows[0]) == ["case", "thesis", "ours", "unit", "difference"]
+    assert list(rows[0]) == ["source", "study", "variant", "item", "quantity", "unit", "thesis",
+                             "ours", "difference", "relative", "verdict", "case"]
     cases = {r["case"] for r in rows}
     assert {s["case"] for s in thesis["scalars"]} <= cases
     n_regions = sum(2 * (len(q) - 1) + 1 for t in thesis["regions"] for q in t["rows"].values())

@@ -28,7 +28,7 @@ def test_every_chapter_in_order(synth):
     assert len(heads) == len(CHAPTERS)
     for want, got in zip(CHAPTERS, heads, strict=True):
         assert got.startswith(want), (want, got)
-    assert synth["stats"]["chapters"] == 10 and synth["stats"]["appendices"] == 1
+    assert synth["stats"]["chapters"] == 10 and synth["stats"]["appendices"] == 3
 
 
 def test_self_contained_no_fetch(synth):
@@ -78,27 +78,34 @@ def test_added_vehicle_appears_without_template_change(synth):
     assert 'id="fig-vmaps-evil"' in h
 
 
-def test_every_validation_row_and_each_disagreement_explained(synth):
+def _esc(text: str) -> str:
+    return htmlmod.escape(text, quote=True).replace("&quot;", "&#34;")
+
+
+def test_every_validation_row_in_the_appendix_and_each_disagreement_explained(synth):
     h = synth["html"]
     rows = pd.read_csv(synth["results"] / "tables" / "validation.csv", keep_default_na=False)
+    appendix = h.split('id="app-validation"')[1].split('id="app-repro"')[0]
     for case in rows["case"]:
-        assert f"<th>{htmlmod.escape(case, quote=True).replace('&quot;', '&#34;')}</th>" in h
+        assert f"<th>{_esc(case)}</th>" in appendix
+    assert "<th>phi10 Grand King</th>" not in h.split('id="app-validation"')[0]
     section = h.split('id="sec-disagreements"')[1].split('id="sec-options-effect"')[0]
-    flagged = ["phi10 " + EVIL_NAME, "Table 4-7 p x1.2: torque",
-               "Table 4-4 Motorcycle 1, II: V max"]
-    for case in flagged:
-        assert htmlmod.escape(case, quote=True).replace("&quot;", "&#34;") in section
-    assert "Table 4-7 p x1.2: tau0 line" not in section  # agreement needs no explanation
-    notes = section.count('<div class="note')
-    assert 1 <= notes <= 3  # one paragraph per distinct explanation
-    assert "TODO" in section  # unexplained cases are marked, never silently passed
+    for case in ["phi10 " + EVIL_NAME, "p x1.2: torque (disagree)", "II: V max (missing)"]:
+        assert _esc(case) in section
+    assert "tau0 line" not in section and "τ0 line (" not in section  # agreement: no note
+    causes = re.findall(r'<div class="note[^"]*">\s*<p><strong>([^<]+)</strong>', section)
+    # grouped by cause (reports/validation_notes.yaml): phi10, the torque direction, and the
+    # missing region-table value; each listed once
+    assert len(causes) == len(set(causes)) == 3
+    assert any(c.startswith("φ10") for c in causes)
+    assert any(c.startswith("Torque direction") for c in causes)
 
 
 def test_summary_numbers_come_from_the_data(synth):
     summary = synth["html"].split('id="ch-summary"')[1].split('id="ch-model"')[0]
     assert "Motorcycle 1 26.4°" in summary  # phi10 = 24 * 1.1 in the synthetic data
     assert "Kymco Grand King 125 24.0°" in summary
-    assert "Validation: of 3 published values (φ10, speeds) 2 are matched within 5 %" in summary
+    assert "Validation: of 4 published values (φ10, speeds) 3 are matched within 5 %" in summary
     assert "of 2 effect directions 1 agree; of 1 region and line signs 1 agree" in summary
 
 
@@ -119,16 +126,16 @@ def test_figures_are_byte_identical_on_rerun(synth, tmp_path):
     copy = tmp_path / "results"
     shutil.copytree(synth["results"], copy)
     shutil.rmtree(copy / "figures")
-    make_figures(copy)
+    make_figures(copy, synth["cfg"])
     for p in sorted((synth["results"] / "figures").rglob("*.png")):
         assert (copy / "figures" / p.relative_to(synth["results"] / "figures")).read_bytes() \
             == p.read_bytes(), p.name
 
 
 def test_invalid_states_are_masked(synth):
-    import figures
     import matplotlib.pyplot as plt
-    import report_data as rd
+    from report import data as rd
+    from report import figures
 
     df = rd.load_map(synth["results"], "grand_king").copy()
     df.loc[~df["valid"], "steering_torque"] = 1e6  # garbage where the state is invalid
@@ -142,7 +149,7 @@ def test_invalid_states_are_masked(synth):
 
 
 def test_unknown_reference_is_an_error():
-    import render_report
+    from report import render as render_report
 
     n = render_report.Numbering(known={"fig-a": "1.1"})
     assert n.ref("fig-a") == "1.1"
@@ -155,17 +162,20 @@ def test_unknown_reference_is_an_error():
 
 
 def test_config_assumptions_keep_their_rationale():
-    import report_config as rc
+    from report import inputs as rc
 
-    text = "a:\n  b: 1.5   # why b\n  c: 2\nd: x  # why d\n"
+    text = ("a:\n  b: 1.5   # why b\n  c: 2\nd: x  # why d\n"
+            "pos:   # battery places\n  - {x: 1, y: 2}\n  - {x: 3, z: 4}\n")
     assert rc.config_assumptions(text) == [
-        {"key": "a.b", "value": "1.5", "comment": "why b"},
-        {"key": "d", "value": "x", "comment": "why d"}]
+        {"key": "a.b", "value": "1.5", "table": None, "comment": "why b"},
+        {"key": "d", "value": "x", "table": None, "comment": "why d"},
+        {"key": "pos", "value": "", "comment": "battery places",
+         "table": {"columns": ["x", "y", "z"], "rows": [[1, 2, None], [3, None, 4]]}}]
 
 
 def test_templates_autoescape_and_strict():
     import jinja2
-    import render_report
+    from report import render as render_report
 
     env = render_report.environment()
     assert env.autoescape is True and env.undefined is jinja2.StrictUndefined
@@ -186,7 +196,7 @@ def test_a_run_with_only_the_vehicle_comparison_renders(synth, tmp_path):
         (results / "tables" / f"{name}.csv").unlink()
     for p in (results / "figures").glob("study-*.png"):
         p.unlink()
-    make_figures(results)
+    make_figures(results, synth["cfg"])
     stats = render(results, synth["cfg"], synth["vdir"], tmp_path / "r.html")
     h = (tmp_path / "r.html").read_text(encoding="utf-8")
     assert stats["chapters"] == 10

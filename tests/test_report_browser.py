@@ -40,6 +40,10 @@ def check_in_browser(path: Path, screenshot: Path) -> dict:
             page.evaluate("Promise.all(Array.from(document.images).map(i => i.decode()))")
             images = page.evaluate(
                 "Array.from(document.images).map(i => [i.naturalWidth, i.naturalHeight])")
+            decoded = page.evaluate(
+                "Object.fromEntries(Array.from(document.querySelectorAll('figure[id]')).map("
+                "f => [f.id, f.querySelector('img').complete ? "
+                "f.querySelector('img').naturalWidth : 0]))")
             heads = page.evaluate(
                 "Array.from(document.querySelectorAll('h2.chapter')).map(h => h.innerText)")
             screenshot.parent.mkdir(parents=True, exist_ok=True)
@@ -52,6 +56,7 @@ def check_in_browser(path: Path, screenshot: Path) -> dict:
         finally:
             browser.close()
     return {"problems": problems, "requests": requests, "images": images, "heads": heads,
+            "decoded": decoded,
             "print_break": print_break, "fig_break": fig_break}
 
 
@@ -66,15 +71,29 @@ def assert_report_ok(r: dict) -> None:
     assert r["print_break"] == "page" and r["fig_break"] == "avoid"
 
 
+# The figures that answer each study (issue 8): present and decoded by the browser.
+ANSWER_FIGURES = ("fig-dashboard", "fig-tornado", "fig-perturb-diff", "fig-bodies-diff",
+                  "fig-posture-diff", "fig-bank-diff", "fig-options-diff", "fig-parity",
+                  "fig-agreement")
+
+
+def assert_answer_figures_decoded(r: dict) -> None:
+    missing = [k for k in ANSWER_FIGURES if r["decoded"].get(k, 0) <= 0]
+    assert missing == [], f"not in the report or not decoded: {missing}"
+
+
 def test_synthetic_report_in_chromium(synth):
     r = check_in_browser(synth["out"], REPO / "results" / "report-screenshot-synthetic.png")
     assert_report_ok(r)
     assert len(r["images"]) == synth["stats"]["figures"]
+    assert_answer_figures_decoded(r)
 
 
 def test_built_report_in_chromium():
     built = REPO / "reports" / "report.html"
     if not built.exists() or "Steady cornering of motorcycles" not in built.read_text("utf-8"):
         pytest.skip("reports/report.html not built (make report)")
-    assert_report_ok(check_in_browser(built, REPO / "results" / "report-screenshot.png"))
+    r = check_in_browser(built, REPO / "results" / "report-screenshot.png")
+    assert_report_ok(r)
+    assert_answer_figures_decoded(r)
 

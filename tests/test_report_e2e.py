@@ -26,7 +26,8 @@ def test_report_rule_renders_every_chapter(reported):
     html = (reported / "reports/report.html").read_text(encoding="utf-8")
     for head in ("Summary", "Model and assumptions", "Characteristics of", "Design parameters",
                  "Vehicle comparison", "EV and hybrids", "Rider posture", "Road camber",
-                 "Where the torque comes from", "Validation", "Reproducibility"):
+                 "Where the torque comes from", "Validation", "Contour maps of every vehicle",
+                 "Every validation row", "Reproducibility"):
         assert f"</span> {head}" in html, head
     assert "--configfile config/test/tiny.yaml" in html  # the command that made it
     assert str(reported) not in html

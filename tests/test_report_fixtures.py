@@ -23,7 +23,8 @@ FIELDS = (
 
 CHAPTERS = ["Summary", "Model and assumptions", "Characteristics of", "Design parameters",
             "Vehicle comparison", "EV and hybrids", "Rider posture", "Road camber",
-            "Where the torque comes from", "Validation", "Reproducibility"]
+            "Where the torque comes from", "Validation", "Contour maps of every vehicle",
+            "Every validation row", "Reproducibility"]
 EVIL_NAME = '<b>x</b> & "y"'
 
 VEHICLE_YAML = """name: {name}
@@ -170,6 +171,40 @@ def _lib():
 
 
 REPO = Path(__file__).resolve().parents[1]
+CONFIG_YAML = """vehicles_dir: config/vehicles
+maps:
+  roll_deg: "0:30:0.5"
+  radius_m: "5:300:5"
+camber:
+  base: grand_king
+  bank_deg: 10   # synthetic: the bank shown in full
+posture:
+  base: grand_king
+  hip_x: 0.40    # assumption <i>with markup</i> & an ampersand
+  hip_z: 0.78
+  moving_fraction: 0.68
+  variants: {}
+powertrain:
+  base: gtr
+  bodies: {}
+  battery_mass: 4.0
+  positions:
+    footboard:   # assumption: two batteries under the floor
+      - {x: 0.72, y: -0.08, z: 0.25}
+      - {x: 0.72, y: 0.08, z: 0.25}
+  variants: {}
+"""
+
+
+def validated_config(path: Path, **maps) -> dict:
+    """The config as the workflow sees it: checked against the schema, defaults filled in."""
+    import yaml
+    from snakemake.utils import validate
+
+    cfg = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
+    cfg["maps"].update(maps)
+    validate(cfg, str(REPO / "workflow" / "schemas" / "config.schema.yaml"), set_default=True)
+    return cfg
 
 
 def make_results(root: Path) -> tuple[Path, Path, Path]:
@@ -186,11 +221,7 @@ def make_results(root: Path) -> tuple[Path, Path, Path]:
     for vid, (name, p) in names.items():
         (config / "vehicles" / f"{vid}.yaml").write_text(
             VEHICLE_YAML.format(name=json.dumps(name), p=p))
-    (config / "config.yaml").write_text(
-        "camber:\n  bank_deg: 10   # synthetic: the bank shown in full\n"
-        "posture:\n  hip_x: 0.40   # assumption <i>with markup</i> & an ampersand\n"
-        "  speed_check: {roll_deg: 15, radius_m: 30}\n"
-        "comparison_radii_m: [10, 50, 150]\nline_radii_m: [50, 150]\n")
+    (config / "config.yaml").write_text(CONFIG_YAML)
     manifest, data = [], {}
     for var in _variants():
         scale = var.pop("_scale")
@@ -260,38 +291,93 @@ def _tables(lib, out: Path, manifest, data) -> None:
     lib.write_json(out / "reproduction.meta.json", {
         "N0_thesis_program_N": 432.0, "calibration": {"speed_check": {"roll_deg": 15,
                                                                       "radius_m": 30}}})
-    _write_csv(out / "validation.csv", ["case", "thesis", "ours", "unit", "difference"], [
-        ["phi10 Grand King", 24.4, 24.0, "deg", -0.4],
-        ["phi10 Motorcycle 1", 26, 26.4, "deg", 0.4],
-        [f"phi10 {EVIL_NAME}", 19.4, 23.0, "deg", 3.6],
-        ["Table 4-7 p x1.2: torque", "up", "down", "direction", "disagree"],
-        ["Table 4-7 p x1.2: tau0 line", "down", "down", "direction", "agree"],
-        ["Table 4-4 Motorcycle 1, II: V max", 85, "", "km/h", ""],
-        ["Table 4-4 Motorcycle 1, I: signs of steer / torque / ratio", "> 0 / < 0 / > 1",
-         "> 0 / < 0 / > 1", "sign", "agree"],
-    ])
+    rows = [
+        dict(source="Section 4-2", study="comparison", variant="grand_king", item="",
+             quantity="phi10", unit="deg", thesis=24.4, ours=24.0, difference=-0.4,
+             relative=0.4 / 24.4, verdict="ok", case="phi10 Grand King"),
+        dict(source="Section 4-2", study="comparison", variant="motorcycle1", item="",
+             quantity="phi10", unit="deg", thesis=26, ours=26.4, difference=0.4,
+             relative=0.4 / 26.4, verdict="ok", case="phi10 Motorcycle 1"),
+        dict(source="Section 5-1", study="comparison", variant="evil", item="",
+             quantity="phi10", unit="deg", thesis=19.4, ours=23.0, difference=3.6,
+             relative=3.6 / 23.0, verdict="over", case=f"phi10 {EVIL_NAME}"),
+        dict(source="Table 4-7", study="perturbation", variant="grand_king-p-x1.2",
+             item="p x1.2", quantity="torque", unit="direction", thesis="up", ours="down",
+             verdict="disagree", case="p x1.2: steering torque"),
+        dict(source="Table 4-7", study="perturbation", variant="grand_king-p-x1.2",
+             item="p x1.2", quantity="tau0_line", unit="direction", thesis="down",
+             ours="down", verdict="agree", case="p x1.2: τ0 line"),
+        dict(source="Table 4-4", study="regions", variant="motorcycle1", item="II",
+             quantity="V_max", unit="km/h", thesis=85, ours=None, verdict="missing",
+             case="Motorcycle 1, II: V max"),
+        dict(source="Table 4-4", study="regions", variant="motorcycle1", item="I",
+             quantity="signs", unit="sign", thesis="> 0 / < 0 / > 1", ours="> 0 / < 0 / > 1",
+             verdict="agree", case="Motorcycle 1, I: signs of δ / τ / ξ"),
+        dict(source="Fig 5-15", study="posture", variant="grand_king", item="",
+             quantity="speed", unit="km/h", thesis=31.69, ours=v30, difference=v30 - 31.69,
+             relative=abs(v30 - 31.69) / max(v30, 31.69), verdict="ok",
+             case="Grand King V at R=30 m, roll=15 deg, rider upright"),
+    ]
+    from report import data as rdata
+    from report.validation import COLUMNS
+
+    rdata.write_table(out / "validation.csv", COLUMNS, rows)
+    metrics = []
+    for v in manifest:
+        scale = 1.0 + 0.01 * len(v["id"])
+        for q, corner, value, unit in (
+                ("phi10", "", 24.0 * scale, "deg"), ("torque", "R30_phi15", -1.2 * scale, "N m"),
+                ("ratio", "R30_phi15", 2.4 * scale, "–"), ("torque", "R100_V80", None, "N m"),
+                ("ratio", "R100_V80", None, "–"), ("tau0_speed", "", 23.0 * scale, "km/h"),
+                ("delta0_speed", "", None, "km/h"), ("torque_gradient", "", 9.0 * scale,
+                                                      "N m/g"),
+                ("roll_gradient", "", 58.0 * scale, "deg/g")):
+            metrics.append({"variant": v["id"], "quantity": q, "corner": corner,
+                            "value": value, "unit": unit, "valid": value is not None})
+    rdata.write_table(out / "metrics.csv", ["variant", "quantity", "corner", "radius_m",
+                                            "value", "unit", "valid"], metrics)
 
 
-def make_figures(results: Path, bank_deg: float = 10.0) -> None:
-    """Every figure the report embeds, as the report rules would make them."""
+def make_plan(results: Path, config_file: Path, **maps) -> dict:
+    """The report plan the report rules would make for these results."""
     _lib()
-    import plot_studies
-    import plot_variant
-    import report_data
-    import report_plan
+    from report import data, plan
 
-    manifest = report_data.load_manifest(results)
-    for v in report_plan.figure_variants(manifest, bank_deg):
-        plot_variant.main(results, v["id"], v["label"])
-    plot_studies.main(results, results / "figures", bank_deg)
+    return plan.make_plan(data.load_manifest(results), validated_config(config_file, **maps))
+
+
+def make_figures(results: Path, config_file: Path) -> dict:
+    """Every figure the report embeds, as the report rules would make them; returns the plan."""
+    from report import data, plan, studyfigs, variantfigs
+
+    p = make_plan(results, config_file)
+    for vid in p["figure_variants"]:
+        figs = plan.variant_figures(vid)
+        variantfigs.draw(results, plan.job_plan(p, [vid]), vid, results / "figures" /
+                         figs["maps"], results / "figures" / figs["chart"])
+    for spec in p["study_figures"]:
+        tables = {name: data.read_csv(results / "tables" / f"{name}.csv")
+                  for name in spec["tables"]}
+        studyfigs.draw(results, plan.figure_job(p, spec["key"]), spec, tables,
+                       results / "figures" / spec["file"])
+    return p
+
+
+def vehicle_files(vdir: Path, results: Path) -> dict:
+    from report import data
+
+    ids = dict.fromkeys(v["vehicle"] for v in data.load_manifest(results))
+    return {v: vdir / f"{v}.yaml" for v in ids if (vdir / f"{v}.yaml").exists()}
 
 
 def render(results: Path, config_file: Path, vehicles_dir: Path, out: Path) -> dict:
     _lib()
-    import render_report
+    from report import render as rr
 
-    html, stats = render_report.build(results, config_file, vehicles_dir)
-    render_report.write(html, out)
+    p = make_plan(results, config_file)
+    html, stats = rr.build(results, p, validated_config(config_file), config_file,
+                           vehicle_files(vehicles_dir, results))
+    rr.write(html, out)
     return stats
 
 
@@ -300,7 +386,7 @@ def synth(tmp_path_factory):
     """One synthetic results tree with its figures and rendered report, shared by the tests."""
     root = tmp_path_factory.mktemp("report")
     results, cfg, vdir = make_results(root)
-    make_figures(results)
+    make_figures(results, cfg)
     out = root / "report.html"
     stats = render(results, cfg, vdir, out)
     return {"root": root, "results": results, "cfg": cfg, "vdir": vdir, "out": out,

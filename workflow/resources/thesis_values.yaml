@@ -4,37 +4,37 @@
 # `column` is the column compared. Speeds in the thesis tables are km/h (SPEC section 3).
 
 scalars:
-  - {case: "phi10 Motorcycle 1", table: comparison, where: {vehicle: motorcycle1, rider: "True"}, column: phi10_deg, thesis: 26, unit: deg}
-  - {case: "phi10 Grand King", table: comparison, where: {vehicle: grand_king, rider: "True"}, column: phi10_deg, thesis: 24.4, unit: deg}
-  - {case: "phi10 GTR", table: comparison, where: {vehicle: gtr, rider: "True"}, column: phi10_deg, thesis: 19.4, unit: deg}
-  - {case: "phi10 EV", table: powertrain, where: {key: ev}, column: phi10_deg, thesis: 20.3, unit: deg}
-  - {case: "phi10 hybrid A", table: powertrain, where: {key: hybrid_a}, column: phi10_deg, thesis: 19, unit: deg}
-  - {case: "phi10 hybrid B", table: powertrain, where: {key: hybrid_b}, column: phi10_deg, thesis: 18, unit: deg}
-  - {case: "phi10 Grand King p x1.2", table: perturbation, where: {parameter: p, factor: "1.2"}, column: phi10_deg, thesis: 21, unit: deg}
-  - {case: "phi10 Grand King p x0.8", table: perturbation, where: {parameter: p, factor: "0.8"}, column: phi10_deg, thesis: 29.2, unit: deg}
-  - {case: "phi10 Grand King epsilon x1.2", table: perturbation, where: {parameter: epsilon, factor: "1.2"}, column: phi10_deg, thesis: 24, unit: deg}
-  - {case: "phi10 Grand King epsilon x0.8", table: perturbation, where: {parameter: epsilon, factor: "0.8"}, column: phi10_deg, thesis: 24.8, unit: deg}
-  - {case: "phi10 Grand King a_n x1.5", table: perturbation, where: {parameter: a_n, factor: "1.5"}, column: phi10_deg, thesis: 24.4, unit: deg}
-  - {case: "phi10 Grand King a_n x0.5", table: perturbation, where: {parameter: a_n, factor: "0.5"}, column: phi10_deg, thesis: 24.4, unit: deg}
-  - {case: "phi10 Grand King r_f x1.2", table: perturbation, where: {parameter: r_f, factor: "1.2"}, column: phi10_deg, thesis: 24.6, unit: deg}
-  - {case: "phi10 Grand King r_f x0.8", table: perturbation, where: {parameter: r_f, factor: "0.8"}, column: phi10_deg, thesis: 24.2, unit: deg}
-  - {case: "phi10 Grand King r_r x1.2", table: perturbation, where: {parameter: r_r, factor: "1.2"}, column: phi10_deg, thesis: 24.2, unit: deg}
-  - {case: "phi10 Grand King r_r x0.8", table: perturbation, where: {parameter: r_r, factor: "0.8"}, column: phi10_deg, thesis: 24.6, unit: deg}
-  - {case: "phi10 Grand King m_f x1.2", table: perturbation, where: {parameter: m_f, factor: "1.2"}, column: phi10_deg, thesis: 24.8, unit: deg}
-  - {case: "phi10 Grand King m_f x0.8", table: perturbation, where: {parameter: m_f, factor: "0.8"}, column: phi10_deg, thesis: 24, unit: deg}
-  - {case: "phi10 Grand King m_r x1.2", table: perturbation, where: {parameter: m_r, factor: "1.2"}, column: phi10_deg, thesis: 24.2, unit: deg}
-  - {case: "phi10 Grand King m_r x0.8", table: perturbation, where: {parameter: m_r, factor: "0.8"}, column: phi10_deg, thesis: 24.6, unit: deg}
-  - {case: "phi10 Grand King C_lambda_f x1.2", table: perturbation, where: {parameter: C_lambda_f, factor: "1.2"}, column: phi10_deg, thesis: 24.4, unit: deg}
-  - {case: "phi10 Grand King C_lambda_f x0.8", table: perturbation, where: {parameter: C_lambda_f, factor: "0.8"}, column: phi10_deg, thesis: 24.4, unit: deg}
-  - {case: "phi10 Grand King C_lambda_r x1.2", table: perturbation, where: {parameter: C_lambda_r, factor: "1.2"}, column: phi10_deg, thesis: 27.2, unit: deg}
-  - {case: "phi10 Grand King C_lambda_r x0.8", table: perturbation, where: {parameter: C_lambda_r, factor: "0.8"}, column: phi10_deg, thesis: 21.2, unit: deg}
-  - {case: "phi10 rider forward 30 deg", table: posture, where: {key: forward_30}, column: phi10_deg, thesis: 26.2, unit: deg}
-  - {case: "phi10 rider back 30 deg", table: posture, where: {key: back_30}, column: phi10_deg, thesis: 22.6, unit: deg}
-  - {case: "phi10 rider lean in 15 deg", table: posture, where: {key: lean_in_15}, column: phi10_deg, thesis: 18.7, unit: deg}
-  - {case: "phi10 rider lean out 15 deg", table: posture, where: {key: lean_out_15}, column: phi10_deg, thesis: 21.3, unit: deg}
-  - {case: "Grand King V at R=30 m, roll=15 deg, rider upright", table: posture, where: {key: upright}, column: check_V_kmh, thesis: 31.69, unit: km/h}
-  - {case: "Grand King V at R=30 m, roll=15 deg, rider lean in 15 deg", table: posture, where: {key: lean_in_15}, column: check_V_kmh, thesis: 34.55, unit: km/h}
-  - {case: "Grand King V at R=30 m, roll=15 deg, rider lean out 15 deg", table: posture, where: {key: lean_out_15}, column: check_V_kmh, thesis: 30.47, unit: km/h}
+  - {source: "Section 4-2", quantity: phi10, case: "phi10 Motorcycle 1", table: comparison, where: {vehicle: motorcycle1, rider: "True"}, column: phi10_deg, thesis: 26, unit: deg}
+  - {source: "Section 4-2", quantity: phi10, case: "phi10 Grand King", table: comparison, where: {vehicle: grand_king, rider: "True"}, column: phi10_deg, thesis: 24.4, unit: deg}
+  - {source: "Section 5-1", quantity: phi10, case: "phi10 GTR", table: comparison, where: {vehicle: gtr, rider: "True"}, column: phi10_deg, thesis: 19.4, unit: deg}
+  - {source: "Table 5-4", quantity: phi10, case: "phi10 EV", table: powertrain, where: {key: ev}, column: phi10_deg, thesis: 20.3, unit: deg}
+  - {source: "Table 5-5", quantity: phi10, case: "phi10 hybrid A", table: powertrain, where: {key: hybrid_a}, column: phi10_deg, thesis: 19, unit: deg}
+  - {source: "Table 5-5", quantity: phi10, case: "phi10 hybrid B", table: powertrain, where: {key: hybrid_b}, column: phi10_deg, thesis: 18, unit: deg}
+  - {source: "Table 4-7", quantity: phi10, case: "phi10 Grand King p x1.2", table: perturbation, where: {parameter: p, factor: "1.2"}, column: phi10_deg, thesis: 21, unit: deg}
+  - {source: "Table 4-7", quantity: phi10, case: "phi10 Grand King p x0.8", table: perturbation, where: {parameter: p, factor: "0.8"}, column: phi10_deg, thesis: 29.2, unit: deg}
+  - {source: "Table 4-8", quantity: phi10, case: "phi10 Grand King epsilon x1.2", table: perturbation, where: {parameter: epsilon, factor: "1.2"}, column: phi10_deg, thesis: 24, unit: deg}
+  - {source: "Table 4-8", quantity: phi10, case: "phi10 Grand King epsilon x0.8", table: perturbation, where: {parameter: epsilon, factor: "0.8"}, column: phi10_deg, thesis: 24.8, unit: deg}
+  - {source: "Table 4-9", quantity: phi10, case: "phi10 Grand King a_n x1.5", table: perturbation, where: {parameter: a_n, factor: "1.5"}, column: phi10_deg, thesis: 24.4, unit: deg}
+  - {source: "Table 4-9", quantity: phi10, case: "phi10 Grand King a_n x0.5", table: perturbation, where: {parameter: a_n, factor: "0.5"}, column: phi10_deg, thesis: 24.4, unit: deg}
+  - {source: "Table 4-10", quantity: phi10, case: "phi10 Grand King r_f x1.2", table: perturbation, where: {parameter: r_f, factor: "1.2"}, column: phi10_deg, thesis: 24.6, unit: deg}
+  - {source: "Table 4-10", quantity: phi10, case: "phi10 Grand King r_f x0.8", table: perturbation, where: {parameter: r_f, factor: "0.8"}, column: phi10_deg, thesis: 24.2, unit: deg}
+  - {source: "Table 4-11", quantity: phi10, case: "phi10 Grand King r_r x1.2", table: perturbation, where: {parameter: r_r, factor: "1.2"}, column: phi10_deg, thesis: 24.2, unit: deg}
+  - {source: "Table 4-11", quantity: phi10, case: "phi10 Grand King r_r x0.8", table: perturbation, where: {parameter: r_r, factor: "0.8"}, column: phi10_deg, thesis: 24.6, unit: deg}
+  - {source: "Table 4-12", quantity: phi10, case: "phi10 Grand King m_f x1.2", table: perturbation, where: {parameter: m_f, factor: "1.2"}, column: phi10_deg, thesis: 24.8, unit: deg}
+  - {source: "Table 4-12", quantity: phi10, case: "phi10 Grand King m_f x0.8", table: perturbation, where: {parameter: m_f, factor: "0.8"}, column: phi10_deg, thesis: 24, unit: deg}
+  - {source: "Table 4-13", quantity: phi10, case: "phi10 Grand King m_r x1.2", table: perturbation, where: {parameter: m_r, factor: "1.2"}, column: phi10_deg, thesis: 24.2, unit: deg}
+  - {source: "Table 4-13", quantity: phi10, case: "phi10 Grand King m_r x0.8", table: perturbation, where: {parameter: m_r, factor: "0.8"}, column: phi10_deg, thesis: 24.6, unit: deg}
+  - {source: "Table 4-14", quantity: phi10, case: "phi10 Grand King C_lambda_f x1.2", table: perturbation, where: {parameter: C_lambda_f, factor: "1.2"}, column: phi10_deg, thesis: 24.4, unit: deg}
+  - {source: "Table 4-14", quantity: phi10, case: "phi10 Grand King C_lambda_f x0.8", table: perturbation, where: {parameter: C_lambda_f, factor: "0.8"}, column: phi10_deg, thesis: 24.4, unit: deg}
+  - {source: "Table 4-15", quantity: phi10, case: "phi10 Grand King C_lambda_r x1.2", table: perturbation, where: {parameter: C_lambda_r, factor: "1.2"}, column: phi10_deg, thesis: 27.2, unit: deg}
+  - {source: "Table 4-15", quantity: phi10, case: "phi10 Grand King C_lambda_r x0.8", table: perturbation, where: {parameter: C_lambda_r, factor: "0.8"}, column: phi10_deg, thesis: 21.2, unit: deg}
+  - {source: "Table 5-7", quantity: phi10, case: "phi10 rider forward 30 deg", table: posture, where: {key: forward_30}, column: phi10_deg, thesis: 26.2, unit: deg}
+  - {source: "Table 5-7", quantity: phi10, case: "phi10 rider back 30 deg", table: posture, where: {key: back_30}, column: phi10_deg, thesis: 22.6, unit: deg}
+  - {source: "Table 5-8", quantity: phi10, case: "phi10 rider lean in 15 deg", table: posture, where: {key: lean_in_15}, column: phi10_deg, thesis: 18.7, unit: deg}
+  - {source: "Table 5-8", quantity: phi10, case: "phi10 rider lean out 15 deg", table: posture, where: {key: lean_out_15}, column: phi10_deg, thesis: 21.3, unit: deg}
+  - {source: "Fig 5-15", quantity: speed, case: "Grand King V at R=30 m, roll=15 deg, rider upright", table: posture, where: {key: upright}, column: check_V_kmh, thesis: 31.69, unit: km/h}
+  - {source: "Fig 5-15", quantity: speed, case: "Grand King V at R=30 m, roll=15 deg, rider lean in 15 deg", table: posture, where: {key: lean_in_15}, column: check_V_kmh, thesis: 34.55, unit: km/h}
+  - {source: "Fig 5-15", quantity: speed, case: "Grand King V at R=30 m, roll=15 deg, rider lean out 15 deg", table: posture, where: {key: lean_out_15}, column: check_V_kmh, thesis: 30.47, unit: km/h}
 
 # Effect directions (thesis arrows): torque, tau0 line, steering ratio, xi-infinity line.
 # Table 5-5 ranks GTR / hybrid A / hybrid B (large / medium / small); read here relative to GTR.

@@ -1,40 +1,89 @@
-# The report: figures (also marked for `snakemake --report`) and reports/report.html.
+# The report: metrics, figures (also marked for `snakemake --report`) and reports/report.html.
 #
-# Which variants get their own figures, and which study figures exist, is decided from the
-# manifest alone (workflow/scripts/report_plan.py), so a new vehicle file adds its figures and
-# its report sections without any change here or in the templates.
+# The report plan (workflow/scripts/report/plan.py) is made once, here, from the validated
+# config and the manifest; every report job gets the slice of it it needs as a parameter, so
+# a new vehicle file adds its figures and sections without any change here or in the
+# templates, and reruns only the jobs it touches.
 
-import os
 import sys as _sys
 
 _SCRIPTS = str(ROOT / "workflow" / "scripts")
 if _SCRIPTS not in _sys.path:
     _sys.path.insert(0, _SCRIPTS)
-import report_config as _rc  # noqa: E402
-import report_plan as _rp  # noqa: E402
+from report import inputs as _ri  # noqa: E402
+from report import plan as _rp  # noqa: E402
 
+REPORT_PLAN = _rp.make_plan(MANIFEST, config)
 REPORT_CONFIG = os.path.relpath(CONFIG_FILE) if os.path.isabs(CONFIG_FILE) else CONFIG_FILE
-REPORT_BANK = float((config.get("camber") or {}).get("bank_deg", 10.0))
-FIGURE_VARIANTS = [v["id"] for v in _rp.figure_variants(MANIFEST, REPORT_BANK)]
-STUDY_FIGURES = _rp.study_figures(MANIFEST, REPORT_BANK)
-FIGURE_CODE = [
-    "matplotlibrc",
-    "workflow/scripts/figures.py",
-    "workflow/scripts/report_data.py",
-    "workflow/scripts/report_plan.py",
-]
+REPORT_PACKAGE = sorted(str(p.relative_to(ROOT)) for p in (ROOT / "workflow/scripts/report").glob("*.py"))
+FIGURE_CODE = ["matplotlibrc"] + REPORT_PACKAGE
 # Everything the report's code digest covers is an input, so the digest is never stale.
-REPORT_CODE = sorted(str(p.relative_to(ROOT)) for p in _rc.code_files(ROOT))
+REPORT_CODE = sorted(str(p.relative_to(ROOT)) for p in _ri.code_files(ROOT))
 VARIANT_FIGURE_FILES = [
-    f"results/figures/{f}" for v in FIGURE_VARIANTS for f in _rp.variant_figures(v).values()
+    f"results/figures/{f}"
+    for v in REPORT_PLAN["figure_variants"]
+    for f in _rp.variant_figures(v).values()
 ]
-STUDY_FIGURE_FILES = [f"results/figures/{f['file']}" for f in STUDY_FIGURES]
-# The diagnostic table of the thesis's own program (workflow/rules/diagnostics.smk), if enabled.
-REPORT_EXTRA_TABLES = ["results/tables/limits.csv"] + (
-    ["results/tables/reproduction.csv", "results/tables/reproduction.meta.json"]
-    if REPRODUCTION_ACTIVE
-    else []
-)
+STUDY_FIGURE_KEYS = [f["key"] for f in REPORT_PLAN["study_figures"]]
+METRIC_FILES = [f"results/metrics/{v}.json" for v in REPORT_PLAN["metric_variants"]]
+REPORT_TABLES = {
+    **STUDY_TABLES,
+    "validation": "results/tables/validation.csv",
+    "metrics": "results/tables/metrics.csv",
+    "limits": "results/tables/limits.csv",
+    **(
+        {"reproduction": "results/tables/reproduction.csv"}
+        if REPRODUCTION_ACTIVE
+        else {}
+    ),
+}
+REPORT_EXTRA = ["results/tables/reproduction.meta.json"] if REPRODUCTION_ACTIVE else []
+
+
+wildcard_constraints:
+    figure_key="|".join(STUDY_FIGURE_KEYS) or "none",
+
+
+rule variant_metrics:
+    input:
+        vehicle=lambda w: VARIANTS[w.variant]["vehicle_file"],
+        solver=SOLVER_SOURCES,
+        code=REPORT_PACKAGE,
+    output:
+        metrics="results/metrics/{variant}.json",
+    params:
+        job=lambda w: SOLVE[w.variant],
+        plan=lambda w: _rp.job_plan(REPORT_PLAN, [w.variant]),
+    conda:
+        ENV
+    log:
+        "results/logs/variant_metrics/{variant}.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    script:
+        "../scripts/variant_metrics.py"
+
+
+rule metrics_table:
+    input:
+        metrics=METRIC_FILES,
+        code=REPORT_PACKAGE,
+    output:
+        table="results/tables/metrics.csv",
+    params:
+        plan=lambda w: _rp.job_plan(REPORT_PLAN, []),
+    conda:
+        ENV
+    log:
+        "results/logs/metrics_table.log",
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    script:
+        "../scripts/metrics_table.py"
 
 
 rule plot_variant:
@@ -56,7 +105,8 @@ rule plot_variant:
             labels={"variant": "{variant}", "figure": "characteristic chart"},
         ),
     params:
-        label=lambda w: VARIANTS[w.variant]["label"],
+        plan=lambda w: _rp.job_plan(REPORT_PLAN, [w.variant]),
+        variant=lambda w: w.variant,
     conda:
         ENV
     log:
@@ -69,55 +119,58 @@ rule plot_variant:
         "../scripts/plot_variant.py"
 
 
-if STUDY_FIGURES:
-
-    rule plot_studies:
-        input:
-            manifest="results/manifest.json",
-            tables=list(STUDY_TABLES.values()),
-            validation="results/tables/validation.csv",
-            maps=variant_outputs(VARIANTS, ["map", "lines"]),
-            code=FIGURE_CODE,
-        output:
-            [
-                report(
-                    f,
-                    caption="../../reports/captions/studies.rst",
-                    category="Studies",
-                    labels={"figure": Path(f).stem},
-                )
-                for f in STUDY_FIGURE_FILES
-            ],
-        params:
-            outdir=lambda w, output: os.path.dirname(output[0]),
-            bank_deg=REPORT_BANK,
-        conda:
-            ENV
-        log:
-            "results/logs/plot_studies.log",
-        threads: 1
-        resources:
-            mem_mb=2000,
-            runtime=20,
-        script:
-            "../scripts/plot_studies.py"
+rule plot_study:
+    input:
+        maps=lambda w: variant_outputs(
+            _rp.figure_job(REPORT_PLAN, w.figure_key)["figure"]["variants"], ["map", "lines"]
+        ),
+        tables=lambda w: list(_rp.figure_tables(REPORT_PLAN, w.figure_key, REPORT_TABLES).values()),
+        code=FIGURE_CODE,
+    output:
+        figure=report(
+            "results/figures/study-{figure_key}.png",
+            caption="../../reports/captions/studies.rst",
+            category="Studies",
+            labels={"figure": "{figure_key}"},
+        ),
+    params:
+        plan=lambda w: _rp.figure_job(REPORT_PLAN, w.figure_key),
+        tables=lambda w: _rp.figure_tables(REPORT_PLAN, w.figure_key, REPORT_TABLES),
+        results=lambda w, output: str(Path(output.figure).parent.parent),
+    conda:
+        ENV
+    log:
+        "results/logs/plot_study/{figure_key}.log",
+    threads: 1
+    resources:
+        mem_mb=1500,
+        runtime=10,
+    script:
+        "../scripts/plot_study.py"
 
 
 rule report:
     input:
         manifest="results/manifest.json",
-        validation="results/tables/validation.csv",
-        tables=list(STUDY_TABLES.values()) + REPORT_EXTRA_TABLES,
+        tables=list(REPORT_TABLES.values()) + REPORT_EXTRA,
         regions=variant_outputs(VARIANTS, ["regions"]),
-        figures=VARIANT_FIGURE_FILES + STUDY_FIGURE_FILES,
+        lines=variant_outputs(VARIANTS, ["lines"]),
+        figures=VARIANT_FIGURE_FILES
+        + [f"results/figures/study-{k}.png" for k in STUDY_FIGURE_KEYS],
         config=REPORT_CONFIG,
         vehicles=list(VEHICLE_FILES.values()),
         code=REPORT_CODE,
         measurements=MEASUREMENT_REPORT_INPUTS,
     output:
-        report("reports/report.html", caption="../../reports/captions/report.rst",
-               category="Report"),
+        html=report(
+            "reports/report.html",
+            caption="../../reports/captions/report.rst",
+            category="Report",
+        ),
     params:
+        plan=REPORT_PLAN,
+        config=config,
+        vehicle_files={k: str(v) for k, v in VEHICLE_FILES.items()},
         command="snakemake --cores 2"
         + ("" if REPORT_CONFIG == "config/config.yaml" else f" --configfile {REPORT_CONFIG}"),
     conda:

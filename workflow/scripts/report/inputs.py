@@ -45,7 +45,7 @@ TYRE_ROWS = [("d1", "d_1", "–"), ("d2", "d_2", "–"), ("d4", "d_4", "–"), (
              ("f_w", "f_w (rolling resistance)", "–"), ("C_lambda_scale", "C_λ scale", "–")]
 PACKAGES = ["numpy", "scipy", "pandas", "matplotlib", "contourpy", "pillow", "jinja2",
             "markupsafe", "pyyaml", "jsonschema", "snakemake"]
-CODE = ["solver/**/*.py", "solver/**/*.yaml", "workflow/**/*.smk", "workflow/scripts/*.py",
+CODE = ["solver/**/*.py", "solver/**/*.yaml", "workflow/**/*.smk", "workflow/scripts/**/*.py",
         "workflow/resources/*", "Snakefile", "matplotlibrc", "reports/templates/**/*",
         "reports/validation_notes.yaml"]
 
@@ -57,14 +57,6 @@ def code_files(root: Path) -> list[Path]:
         out.update(p for p in Path(root).glob(pattern)
                    if p.is_file() and "__pycache__" not in p.parts)
     return sorted(out)
-
-
-def fmt_num(v) -> str:
-    if isinstance(v, bool) or v is None:
-        return "–" if v is None else str(v)
-    if isinstance(v, (int, float)):
-        return f"{v:.6g}"
-    return str(v)
 
 
 def vehicle_params(path: Path) -> dict:
@@ -84,24 +76,18 @@ def vehicle_tables(vehicles: list[tuple[str, Path]]) -> dict:
     cols = [{"id": vid, "name": str(params[vid].get("name", vid)), "file": str(p)}
             for vid, p in vehicles]
     body = [{"symbol": sym, "unit": unit, "meaning": what,
-             "values": [fmt_num(params[v].get(key)) + (
-                 " (estimated)" if key in params[v].get("_estimated", ()) else "")
-                 for v, _ in vehicles]}
+             "values": [params[v].get(key) for v, _ in vehicles],
+             "estimated": [key in params[v].get("_estimated", ()) for v, _ in vehicles]}
             for key, sym, unit, what in VEHICLE_ROWS]
-    rider = [{"symbol": sym, "unit": unit,
-              "values": [fmt_num(params[v].get(key)) for v, _ in vehicles]}
+    rider = [{"symbol": sym, "unit": unit, "values": [params[v].get(key) for v, _ in vehicles]}
              for key, sym, unit in RIDER_ROWS]
     tyre = []
     for key, sym, unit in TYRE_ROWS:
-        vals = []
-        for v, _ in vehicles:
-            f, r = params[v].get(f"{key}_f"), params[v].get(f"{key}_r")
-            vals.append(f"{fmt_num(f)} / {fmt_num(r)}")
-        if any(x != "– / –" for x in vals):
-            tyre.append({"symbol": sym, "unit": unit, "values": vals,
-                         "same": len(set(vals)) == 1})
+        vals = [[params[v].get(f"{key}_f"), params[v].get(f"{key}_r")] for v, _ in vehicles]
+        if any(x != [None, None] for x in vals):
+            tyre.append({"symbol": sym, "unit": unit, "values": vals, "pair": True})
     extra = [{"symbol": "μ_f (front longitudinal force / N_f)", "unit": "–",
-              "values": [fmt_num(params[v].get("mu_f")) for v, _ in vehicles]}]
+              "values": [params[v].get("mu_f") for v, _ in vehicles]}]
     return {"columns": cols, "body": body, "rider": rider, "tyre": tyre + extra,
             "params": params}
 
@@ -118,17 +104,24 @@ def _subtree(data, dotted: str):
     return data
 
 
-def _flow(value) -> str:
-    """Compact one-line YAML of a block value (a list of positions, a mapping)."""
-    return yaml.safe_dump(value, default_flow_style=True, sort_keys=False, width=10**6,
-                          allow_unicode=True).strip()
+def block_table(value) -> dict | None:
+    """A block value as a small table: a list of mappings (battery positions) gives one row
+    per item; a mapping of scalars gives one row. None for anything else."""
+    items = value if isinstance(value, list) else [value]
+    if not items or not all(isinstance(i, dict) for i in items):
+        return None
+    if any(isinstance(x, (dict, list)) for i in items for x in i.values()):
+        return None
+    cols = list(dict.fromkeys(k for i in items for k in i))
+    return {"columns": cols, "rows": [[i.get(c) for c in cols] for i in items]}
 
 
 def config_assumptions(text: str) -> list[dict]:
     """Every `key: value  # comment` of config.yaml with its dotted key path: the stated
     assumptions and rationales of the studies (comment-only lines are section notes). A key
-    whose value is a block (e.g. a list of battery positions) shows the block in one line; a
-    comment block right above a key counts as its rationale when it says 'assumption'."""
+    whose value is a block (e.g. a list of battery positions) carries it as a small table
+    (`table`); a comment block right above a key counts as its rationale when it says
+    'assumption'."""
     data = yaml.safe_load(text) or {}
     stack: list[tuple[int, str]] = []
     out = []
@@ -153,10 +146,14 @@ def config_assumptions(text: str) -> list[dict]:
                 not isinstance(_subtree(data, key), dict):  # not a section's header comment
             comment = pending
         if comment:
-            value = m["value"].strip()
+            value, table = m["value"].strip(), None
             if not value and _subtree(data, key) is not None:
-                value = _flow(_subtree(data, key))
-            out.append({"key": key, "value": value, "comment": comment.strip()})
+                table = block_table(_subtree(data, key))
+                if table is None:
+                    value = yaml.safe_dump(_subtree(data, key), default_flow_style=True,
+                                           sort_keys=False, width=80).strip()
+            out.append({"key": key, "value": value, "table": table,
+                        "comment": comment.strip()})
     return out
 
 

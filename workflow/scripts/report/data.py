@@ -1,10 +1,10 @@
-"""Reading `results/` (docs/CONTRACT.md) for the figures: maps on their (roll, radius) grid,
-characteristic lines, and the torque breakdown. Region and effect tables are the pipeline's
-(results/tables/*.csv); this module does not recompute them.
-"""
+"""Reading results/ (docs/CONTRACT.md) into structured values: maps on their (roll, radius)
+grid, characteristic lines, tables as dicts of typed cells, and the torque breakdown. The
+pipeline's region and effect tables are read, never recomputed."""
 
 from __future__ import annotations
 
+import csv
 import json
 import math
 from functools import lru_cache
@@ -26,9 +26,60 @@ REGION_ORDER = ["I", "I'", "I''", "II", "III", "IV"]
 LINE_NAMES = {"phi10": "φ10", "delta0": "δ0 = ξ∞", "tau0": "τ0", "xi1": "ξ1"}
 
 
-def read_json(path: Path):
+def num(text) -> float | None:
+    """A finite float from a table cell, else None (blank, 'nan', text)."""
+    if isinstance(text, bool):
+        return None
+    try:
+        v = float(text)
+    except (TypeError, ValueError):
+        return None
+    return v if math.isfinite(v) else None
+
+
+def read_csv(path) -> list[dict]:
+    path = Path(path)
+    if not path.exists():
+        return []
+    with open(path, newline="", encoding="utf-8") as fh:
+        return list(csv.DictReader(fh))
+
+
+def cell(value) -> str:
+    """One CSV cell: numbers with 10 significant digits, None / nan blank."""
+    if value is None:
+        return ""
+    if isinstance(value, bool):
+        return str(value)
+    if isinstance(value, (int, float, np.floating, np.integer)):
+        return "" if not math.isfinite(float(value)) else f"{float(value):.10g}"
+    return str(value)
+
+
+def write_table(path, columns: list[str], rows: list[dict]) -> None:
+    """Deterministic CSV (written to a temporary name, then moved into place)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    with open(tmp, "w", newline="", encoding="utf-8") as fh:
+        w = csv.writer(fh, lineterminator="\n")
+        w.writerow(columns)
+        for r in rows:
+            w.writerow([cell(r.get(c)) for c in columns])
+    tmp.replace(path)
+
+
+def read_json(path):
     with open(path, encoding="utf-8") as fh:
         return json.load(fh)
+
+
+def write_json(path, obj) -> None:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(json.dumps(obj, indent=1, sort_keys=True) + "\n", encoding="utf-8")
+    tmp.replace(path)
 
 
 def load_manifest(results: Path) -> list[dict]:
@@ -63,7 +114,8 @@ def load_lines(results: Path, vid: str) -> dict:
 
 
 def grid(df: pd.DataFrame, field: str, valid_only: bool = True):
-    """(R, V, Z) as 2-D arrays on the (roll, radius) grid; Z masked where invalid or not finite."""
+    """(R, V, bad, Z) as 2-D arrays on the (roll, radius) grid; bad where invalid or not
+    finite."""
     rolls = np.unique(df["roll_deg"].to_numpy())
     radii = np.unique(df["radius_m"].to_numpy())
     shape = (rolls.size, radii.size)
@@ -82,22 +134,27 @@ def grid(df: pd.DataFrame, field: str, valid_only: bool = True):
     return R, V, bad, Z
 
 
-def line_speed_at(lines: dict, name: str, radius: float) -> float | None:
-    """Lowest speed at which line `name` passes radius `radius` (None if it does not)."""
-    best = None
-    for poly in lines.get("lines", {}).get(name, []) or []:
-        pts = np.asarray(poly, dtype=float)
-        if pts.ndim != 2 or len(pts) < 2:
+def difference_on_base(base: pd.DataFrame, var: pd.DataFrame, field: str):
+    """(R, V, D) on the base map's (roll, radius) mesh: D = variant - base at the same turn
+    radius and speed (the variant's field interpolated in speed along each radius, over its
+    valid states); NaN where either is invalid or the speed lies outside the variant's valid
+    range at that radius. Comparing at the same (R, V), not the same roll, is what a rider
+    feels: the same corner at the same speed."""
+    R, V, bad, Zb = grid(base, field)
+    radii = R[0]
+    out = np.full(Zb.shape, np.nan)
+    g = var[var["valid"] & np.isfinite(var["speed_kmh"]) & np.isfinite(var[field])]
+    for j, r in enumerate(radii):
+        col = g[np.isclose(g["radius_m"], r)].sort_values("speed_kmh")
+        if len(col) < 2:
             continue
-        for (r0, v0), (r1, v1) in zip(pts[:-1], pts[1:], strict=True):
-            if min(r0, r1) <= radius <= max(r0, r1) and r0 != r1:
-                v = v0 + (radius - r0) / (r1 - r0) * (v1 - v0)
-                best = v if best is None else min(best, v)
-            elif r0 == r1 == radius:
-                best = min(v0, v1) if best is None else min(best, v0, v1)
-    return None if best is None else float(best)
-
-
+        vs, zs = col["speed_kmh"].to_numpy(float), col[field].to_numpy(float)
+        keep = np.concatenate([[True], np.diff(vs) > 0])  # speed rises with roll at one R
+        vs, zs = vs[keep], zs[keep]
+        v = V[:, j]
+        inside = np.isfinite(v) & (v >= vs[0]) & (v <= vs[-1]) & ~bad[:, j]
+        out[inside, j] = np.interp(v[inside], vs, zs) - Zb[inside, j]
+    return R, V, out
 
 
 def torque_parts_vs_speed(df: pd.DataFrame, radius: float, step: float = 5.0) -> dict:

@@ -1,6 +1,7 @@
 """The report's figures: contour maps and characteristic charts in the (R_c, V) plane,
-line overlays for the design studies, and the torque breakdown. One style (root matplotlibrc),
-Okabe-Ito colours; invalid states are masked, never drawn as valid."""
+difference maps and line overlays for the studies, the tornado, the vehicle dashboard, the
+validation parity plot and agreement matrix, and the torque breakdown. One style (root
+matplotlibrc), Okabe-Ito colours; invalid states are masked, never drawn as valid."""
 
 from __future__ import annotations
 
@@ -13,16 +14,24 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-import report_data as rd  # noqa: E402
 from matplotlib.colors import BoundaryNorm, TwoSlopeNorm  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
 
-ROOT = Path(__file__).resolve().parents[2]
+from . import data as rd  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[3]
 matplotlib.rc_file(ROOT / "matplotlibrc")
 os.environ.setdefault("SOURCE_DATE_EPOCH", "0")
 
 OKABE = ["#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#F0E442", "#000000"]
-R_LIM, V_LIM = (0.0, 300.0), (0.0, 120.0)
+# Chart axes: set from the report plan (config maps.chart_speed_kmh, the radius grid).
+R_LIM, V_LIM = [0.0, 300.0], [0.0, 120.0]
+
+
+def configure(plan: dict) -> None:
+    """Axis limits of every (R_c, V) chart, from the plan (so from the validated config)."""
+    V_LIM[:] = [float(x) for x in plan["chart_speed_kmh"]]
+    R_LIM[:] = [float(x) for x in plan["chart_radius_m"]]
 LINE_STYLE = {
     "phi10": dict(color="#000000", ls="-", lw=2.0),
     "delta0": dict(color="#D55E00", ls="--", lw=2.0),
@@ -44,7 +53,7 @@ def tex_safe(text: str) -> str:
     return str(text).replace("$", r"\$")
 
 
-def save(fig, path) -> None:
+def save(fig, path) -> None:  # noqa: D401
     """Deterministic PNG: no metadata, quantised to a 256-colour palette without dithering
     (the figures are flat colour fields and lines, so this is lossless to the eye and makes
     the embedded report about three times smaller)."""
@@ -322,4 +331,243 @@ def sweep_figure(xs, panels: list[tuple[str, dict[str, list]]], xlabel: str, tit
         ax.axvline(0, color="0.5", lw=0.6)
         ax.legend(fontsize=7)
     fig.suptitle(tex_safe(title), fontsize=10)
+    return fig
+
+
+# --------------------------------------------------------------------------- study answers
+def symmetric_limit(arrays, floor: float) -> float:
+    """One colour limit for a study: the 99th percentile of |difference| over all its
+    variants (so one outlier state does not wash out the scale), at least `floor`."""
+    vals = np.concatenate([np.abs(a[np.isfinite(a)]).ravel() for a in arrays] or [np.zeros(1)])
+    lim = float(np.percentile(vals, 99)) if vals.size else 0.0
+    return _nice(max(lim, floor))
+
+
+def diff_grid_figure(panels: list[dict], nrows: int, ncols: int, columns: list[dict],
+                     title: str, panel_size=(3.1, 2.3)):
+    """Small multiples of differences from the base over (R_c, V): `panels` hold row, col,
+    title, R, V and one array per entry of `columns` ({'key', 'label', 'limit'}); every panel
+    of one column shares one diverging scale centred on 0 (RdBu_r, red = variant higher).
+    Blank: invalid in either variant, or outside the variant's valid speeds there."""
+    ncol_total = ncols * len(columns)
+    fig, axes = plt.subplots(nrows, ncol_total, squeeze=False, sharex=True, sharey=True,
+                             figsize=(panel_size[0] * ncol_total, panel_size[1] * nrows + 0.9),
+                             layout="constrained")
+    used = np.zeros((nrows, ncol_total), bool)
+    mappables = {}
+    for p in panels:
+        for k, col in enumerate(columns):
+            i, j = p["row"], p["col"] * len(columns) + k
+            ax = axes[i, j]
+            used[i, j] = True
+            D = np.ma.masked_invalid(p[col["key"]])
+            lim = col["limit"]
+            levels = np.linspace(-lim, lim, 13)
+            if D.count() >= 4:
+                Vf = _fill_speed(p["V"])
+                mappables[col["key"]] = ax.contourf(
+                    p["R"], Vf, np.clip(D, -lim, lim), levels=levels, cmap="RdBu_r",
+                    extend="both")
+            else:
+                ax.text(0.5, 0.5, "no shared valid state", transform=ax.transAxes,
+                        ha="center", va="center", fontsize=7)
+            ax.set_title(tex_safe(p["title"]) + (f"\n{col['label']}" if len(columns) > 1
+                                                 else ""), fontsize=8)
+            ax.set_xlim(*R_LIM)
+            ax.set_ylim(*V_LIM)
+    for i in range(nrows):
+        for j in range(ncol_total):
+            if not used[i, j]:
+                axes[i, j].set_visible(False)
+        axes[i, 0].set_ylabel("V (km/h)")
+    for ax in axes[-1]:
+        ax.set_xlabel("R$_c$ (m)")
+    for col in columns:
+        if col["key"] in mappables:
+            fig.colorbar(mappables[col["key"]], ax=axes, label=col["label"], shrink=0.6,
+                         location="right" if len(columns) == 1 else "bottom", aspect=40)
+    fig.suptitle(tex_safe(title), fontsize=10)
+    return fig
+
+
+def lines_grid_figure(panels: list[dict], ncols: int, title: str, panel_size=(3.6, 2.6)):
+    """Small multiples of characteristic lines: each panel one variant (colour) over its base
+    (black); line style = line (φ10 solid, δ0 dashed, τ0 dash-dot, ξ1 dotted)."""
+    from matplotlib.lines import Line2D
+
+    nrows = max(1, -(-len(panels) // ncols))
+    fig, axes = plt.subplots(nrows, ncols, squeeze=False, sharex=True, sharey=True,
+                             figsize=(panel_size[0] * ncols, panel_size[1] * nrows + 0.8),
+                             layout="constrained")
+    seen = set()
+    for ax, p in zip(axes.ravel(), panels, strict=False):
+        for lines, colour, lw in ((p["base"], "#000000", 1.2), (p["variant"], OKABE[1], 1.7)):
+            for name in ("phi10", "delta0", "tau0", "xi1"):
+                for poly in lines.get("lines", {}).get(name) or []:
+                    pts = np.asarray(poly, dtype=float)
+                    if pts.ndim != 2 or len(pts) < 2:
+                        continue
+                    seen.add(name)
+                    ax.plot(pts[:, 0], pts[:, 1], color=colour, ls=LINE_STYLE[name]["ls"],
+                            lw=lw)
+        ax.set_title(tex_safe(p["title"]), fontsize=8)
+        ax.set_xlim(*R_LIM)
+        ax.set_ylim(*V_LIM)
+    for ax in axes.ravel()[len(panels):]:
+        ax.set_visible(False)
+    for ax in axes[:, 0]:
+        ax.set_ylabel("V (km/h)")
+    for ax in axes[-1]:
+        ax.set_xlabel("R$_c$ (m)")
+    handles = [Line2D([], [], color="#000000", lw=1.2, label="base"),
+               Line2D([], [], color=OKABE[1], lw=1.7, label="variant")]
+    handles += [Line2D([], [], color="0.3", ls=LINE_STYLE[n]["ls"], lw=1.4,
+                       label=rd.LINE_NAMES[n]) for n in ("phi10", "delta0", "tau0", "xi1")
+                if n in seen]
+    fig.legend(handles=handles, loc="outside lower center", ncol=len(handles), fontsize=7)
+    fig.suptitle(tex_safe(title), fontsize=10)
+    return fig
+
+
+def tornado_figure(panels: list[dict], title: str):
+    """One panel per metric: horizontal bars of the change from the base for each perturbed
+    parameter (low factor left colour, high factor right colour), ranked by the larger |change|;
+    a parameter whose state is invalid at that corner has no bar and is marked."""
+    n = len(panels)
+    height = max(2.4, 0.28 * max(len(p["rows"]) for p in panels) + 1.2)
+    fig, axes = plt.subplots(1, n, figsize=(3.3 * n, height), squeeze=False,
+                             layout="constrained")
+    for ax, p in zip(axes[0], panels, strict=True):
+        rows = sorted(p["rows"], key=lambda r: (max(abs(r["low"] or 0), abs(r["high"] or 0)),
+                                                r["parameter"]))
+        y = np.arange(len(rows))
+        for k, (side, colour) in enumerate((("low", OKABE[0]), ("high", OKABE[1]))):
+            vals = np.array([np.nan if r[side] is None else r[side] for r in rows], float)
+            ax.barh(y + (k - 0.5) * 0.38, np.nan_to_num(vals), 0.38, color=colour,
+                    label=f"factor {'< 1' if side == 'low' else '> 1'}")
+        for yi, r in zip(y, rows, strict=True):
+            if r["low"] is None and r["high"] is None:
+                ax.text(0, yi, " invalid", va="center", fontsize=6, color="0.4")
+        ax.axvline(0, color="k", lw=0.7)
+        ax.set_yticks(y, [tex_safe(r["label"]) for r in rows], fontsize=7)
+        ax.set_xlabel(tex_safe(p["xlabel"]), fontsize=8)
+        ax.set_title(tex_safe(p["title"]), fontsize=8)
+        ax.grid(axis="y", visible=False)
+    axes[0, 0].legend(loc="lower right", fontsize=6)
+    fig.suptitle(tex_safe(title), fontsize=10)
+    return fig
+
+
+def dashboard_figure(vehicles: list[dict], metrics: list[dict], title: str):
+    """One bar panel per metric, two bars per vehicle (with rider, empty); hatched: an
+    approximate variant; 'n/a': the state is invalid or the line does not exist."""
+    n = len(metrics)
+    ncols = min(3, n)
+    nrows = -(-n // ncols)
+    width = max(3.4, 0.2 * len(vehicles) + 1.6)
+    label_room = 0.09 * max((len(v["name"]) for v in vehicles), default=8)
+    fig, axes = plt.subplots(nrows, ncols, figsize=(width * ncols, (1.7 + label_room) * nrows
+                                                   + 0.5), squeeze=False, layout="constrained")
+    x = np.arange(len(vehicles))
+    for ax, m in zip(axes.ravel(), metrics, strict=False):
+        for k, colour in enumerate((OKABE[0], OKABE[4])):
+            vals = np.array([np.nan if v[k] is None else v[k] for v in m["values"]], float)
+            xs = x + (k - 0.5) * 0.4
+            bars = ax.bar(xs, np.nan_to_num(vals), 0.4, color=colour)
+            for b, v, veh in zip(bars, vals, vehicles, strict=True):
+                if veh["ids"][k] is None:
+                    continue
+                if veh["approximate"][k]:
+                    b.set_hatch("////")
+                    b.set_edgecolor("0.2")
+                if not np.isfinite(v):
+                    ax.text(b.get_x() + b.get_width() / 2, 0, "n/a", ha="center",
+                            va="bottom", fontsize=5.5, rotation=90, color="0.35")
+        ax.axhline(0, color="k", lw=0.6)
+        ax.set_title(tex_safe(m["title"]), fontsize=8)
+        ax.set_ylabel(tex_safe(m["unit"]), fontsize=7)
+        ax.set_xticks(x, [tex_safe(v["name"]) for v in vehicles], rotation=60, ha="right",
+                      fontsize=6 if len(vehicles) > 12 else 7)
+        ax.grid(axis="x", visible=False)
+    for ax in axes.ravel()[n:]:
+        ax.set_visible(False)
+    handles = [Patch(facecolor=OKABE[0], label="with rider"),
+               Patch(facecolor=OKABE[4], label="empty"),
+               Patch(facecolor="white", edgecolor="0.2", hatch="////",
+                     label="approximate variant")]
+    fig.legend(handles=handles, loc="outside lower center", ncol=3, fontsize=7)
+    fig.suptitle(tex_safe(title), fontsize=10)
+    return fig
+
+
+def parity_figure(groups: list[dict], tolerance: float, title: str, max_labels: int = 10):
+    """Published value (x) against ours (y), one panel per unit, the ±tolerance band shaded;
+    points outside it are drawn in the warning colour and the largest are labelled."""
+    n = len(groups)
+    fig, axes = plt.subplots(1, n, figsize=(3.6 * n, 3.6), squeeze=False, layout="constrained")
+    for ax, g in zip(axes[0], groups, strict=True):
+        if not g["points"]:
+            ax.text(0.5, 0.5, "no published number to compare", transform=ax.transAxes,
+                    ha="center", va="center")
+            continue
+        th = np.array([p["thesis"] for p in g["points"]], float)
+        ours = np.array([p["ours"] for p in g["points"]], float)
+        lo = float(min(th.min(), ours.min(), 0.0))
+        hi = float(max(th.max(), ours.max())) * 1.05 + 1e-9
+        xs = np.linspace(lo, hi, 50)
+        ax.fill_between(xs, xs * (1 - tolerance), xs * (1 + tolerance), color="#DDDDDD",
+                        label=f"±{tolerance:.0%}")
+        ax.plot(xs, xs, color="0.4", lw=0.8)
+        out = np.array([p["over"] for p in g["points"]], bool)
+        ax.scatter(th[~out], ours[~out], s=14, color=OKABE[0], label="within", zorder=3)
+        ax.scatter(th[out], ours[out], s=16, color=OKABE[1], marker="D", label="outside",
+                   zorder=3)
+        worst = sorted((i for i in range(len(th)) if out[i]),
+                       key=lambda i: -abs(ours[i] - th[i]))[:max_labels]
+        for i in worst:
+            ax.annotate(tex_safe(g["points"][i]["label"]), (th[i], ours[i]), fontsize=5.5,
+                        xytext=(3, -3), textcoords="offset points", color="0.15")
+        ax.set_xlim(lo, hi)
+        ax.set_ylim(lo, hi)
+        ax.set_aspect("equal")
+        ax.set_xlabel(f"thesis ({g['unit']})")
+        ax.set_ylabel(f"this model ({g['unit']})")
+        ax.set_title(f"{tex_safe(g['title'])}: {int((~out).sum())} of {len(th)} within",
+                     fontsize=8)
+        ax.legend(fontsize=6, loc="upper left")
+    fig.suptitle(tex_safe(title), fontsize=10)
+    return fig
+
+
+VERDICT_COLOURS = {"agree": "#009E73", "disagree": "#D55E00", "missing": "#DDDDDD"}
+
+
+def agreement_figure(rows: list[str], columns: list[str], cells: dict, title: str):
+    """Matrix of effect-direction verdicts: rows = study case, columns = quantity; cell
+    colour = agree / disagree / no direction to compare, with the two arrows written in."""
+    from matplotlib.colors import ListedColormap
+
+    order = ["agree", "disagree", "missing"]
+    Z = np.full((len(rows), len(columns)), np.nan)
+    for (i, j), c in cells.items():
+        Z[i, j] = order.index(c["verdict"])
+    fig, ax = plt.subplots(figsize=(1.3 * len(columns) + 2.6, 0.24 * len(rows) + 1.3),
+                           layout="constrained")
+    ax.imshow(np.ma.masked_invalid(Z), cmap=ListedColormap([VERDICT_COLOURS[k] for k in order]),
+              vmin=-0.5, vmax=2.5, aspect="auto")
+    for (i, j), c in cells.items():
+        ax.text(j, i, c["text"], ha="center", va="center", fontsize=6.5)
+    ax.set_xticks(range(len(columns)), [tex_safe(c) for c in columns], fontsize=7)
+    ax.set_yticks(range(len(rows)), [tex_safe(r) for r in rows], fontsize=6.5)
+    ax.xaxis.tick_top()
+    ax.grid(False)
+    ax.set_xticks(np.arange(-0.5, len(columns)), minor=True)
+    ax.set_yticks(np.arange(-0.5, len(rows)), minor=True)
+    ax.grid(which="minor", color="white", lw=1.5)
+    ax.tick_params(which="minor", length=0)
+    handles = [Patch(facecolor=VERDICT_COLOURS[k], label=lab) for k, lab in
+               (("agree", "agrees"), ("disagree", "disagrees"),
+                ("missing", "no direction (line absent / mixed)"))]
+    fig.legend(handles=handles, loc="outside lower center", ncol=3, fontsize=7)
+    ax.set_title(tex_safe(title), fontsize=9)
     return fig

@@ -1,0 +1,81 @@
+"""solver.metrics: the dashboard's handling metrics, checked against the solver itself."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from solver import load_vehicle, phi10, solve
+from solver.equilibrium import G
+from solver.metrics import DEFINITIONS, vehicle_metrics
+
+
+@pytest.fixture(scope="module")
+def gk():
+    return load_vehicle("config/vehicles/grand_king.yaml")
+
+
+@pytest.fixture(scope="module", params=["thesis", "exact"])
+def metrics(request, gk):
+    rows = vehicle_metrics(gk, geometry=request.param)
+    return request.param, {(r["quantity"], r["corner"]): r for r in rows}
+
+
+def test_every_metric_is_structured_with_its_unit(metrics):
+    _, m = metrics
+    assert {q for q, _ in m} == set(DEFINITIONS)
+    for (q, _), r in m.items():
+        assert r["unit"] == DEFINITIONS[q][1]
+        assert (r["value"] is None) == (not r["valid"])
+
+
+def test_values_are_the_solver_s(gk, metrics):
+    geometry, m = metrics
+    assert m[("phi10", "")]["value"] == pytest.approx(phi10(gk, geometry=geometry))
+    st = solve(gk, roll_deg=15.0, radius_m=30.0, geometry=geometry).record()
+    assert m[("torque", "R30_phi15")]["value"] == pytest.approx(st["steering_torque"])
+    assert m[("ratio", "R30_phi15")]["value"] == pytest.approx(st["steering_ratio"])
+
+
+def test_beyond_the_envelope_is_no_number(gk, metrics):
+    geometry, m = metrics
+    st = solve(gk, speed_kmh=80.0, radius_m=100.0, geometry=geometry).record()
+    assert st["valid"] is False or st["valid"] == np.False_   # rear slip past 4.3 deg
+    assert m[("torque", "R100_V80")] ["value"] is None
+    assert m[("ratio", "R100_V80")]["valid"] is False
+
+
+def test_line_speeds_are_where_the_sign_changes(gk, metrics):
+    geometry, m = metrics
+    for q, field in (("tau0_speed", "steering_torque"), ("delta0_speed", "steer_deg")):
+        r = m[(q, "")]
+        if r["value"] is None:
+            continue
+        at = solve(gk, speed_kmh=r["value"], radius_m=50.0, geometry=geometry).record()
+        below = solve(gk, speed_kmh=r["value"] - 3, radius_m=50.0, geometry=geometry).record()
+        assert abs(at[field]) < 1e-3 * max(1.0, abs(below[field]))
+        assert np.sign(below[field]) != 0
+    assert m[("delta0_speed", "")]["value"] == pytest.approx(41, abs=3)
+
+
+def test_gradients_are_central_differences(gk, metrics):
+    geometry, m = metrics
+    a, b = (solve(gk, roll_deg=r, radius_m=30.0, geometry=geometry).record() for r in (14, 16))
+    ay = [s["speed_mps"] ** 2 / 30.0 / G for s in (a, b)]
+    slope = (b["steering_torque"] - a["steering_torque"]) / (ay[1] - ay[0])
+    assert m[("torque_gradient", "")]["value"] == pytest.approx(slope)
+    assert m[("roll_gradient", "")]["value"] == pytest.approx(2.0 / (ay[1] - ay[0]))
+    # roll grows with lateral acceleration: about 1 / (g tan) -> 50-65 deg per g at 15 deg
+    assert 40 < m[("roll_gradient", "")]["value"] < 80
+
+
+def test_options_reach_the_solver(gk):
+    thesis = {(r["quantity"], r["corner"]): r["value"] for r in vehicle_metrics(gk)}
+    exact = {(r["quantity"], r["corner"]): r["value"]
+             for r in vehicle_metrics(gk, geometry="exact")}
+    assert thesis[("torque", "R30_phi15")] != pytest.approx(exact[("torque", "R30_phi15")])
+    banked = {(r["quantity"], r["corner"]): r["value"]
+              for r in vehicle_metrics(gk, bank_deg=10.0)}
+    assert banked[("phi10", "")] != pytest.approx(thesis[("phi10", "")])
+    with pytest.raises(TypeError, match="unknown option"):
+        vehicle_metrics(gk, geometri="exact")

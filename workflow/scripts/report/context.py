@@ -1,0 +1,358 @@
+"""The data of every chapter, from results/, the config and the plan. Numbers stay numbers
+(None where there is none): the templates format them with the filters of render.py. Study
+rows are joined to the thesis's published values by structured keys (study, variant,
+quantity) of results/tables/validation.csv, never by text."""
+
+from __future__ import annotations
+
+import base64
+import fnmatch
+from pathlib import Path
+
+import yaml
+
+from . import data as rd
+from . import inputs as ri
+from .metrics_table import metric_table_index
+from .plan import variant_figures
+from .validation import TOLERANCE
+
+# The thesis's verdict per region and line (Table 4-4, last column; 5-9 for I', I'').
+SUITABILITY = {"I": "suitable", "II": "acceptable", "III": "unsuitable",
+               "IV": "invalid: beyond φ10 or outside the tyres' envelope",
+               "I'": "under-steer (banked road)", "I''": "δ < 0 held with τ < 0",
+               "tau0": "suitable", "delta0": "unsuitable (critical steer)"}
+LINE_LABEL = {"phi10": "line φ10", "delta0": "line δ0 = ξ∞", "tau0": "line τ0",
+              "xi1": "line ξ1"}
+VEHICLE_COLUMNS = 6
+EFFECTS = (("torque", "torque"), ("tau0", "tau0_line"), ("ratio", "ratio"),
+           ("delta0", "xi_inf_line"))
+
+
+class Figures:
+    """Figures embedded as base64 PNG data URIs, read from results/figures/."""
+
+    def __init__(self, root: Path):
+        self.root = Path(root)
+        self.used: list[str] = []
+
+    def __call__(self, rel: str) -> str:
+        payload = (self.root / rel).read_bytes()
+        self.used.append(rel)
+        return "data:image/png;base64," + base64.b64encode(payload).decode("ascii")
+
+
+class Context:
+    def __init__(self, results: Path, plan: dict, config: dict, config_file: Path,
+                 vehicle_files: dict, notes: Path, command: str, root: Path):
+        self.results, self.root, self.plan, self.config = Path(results), Path(root), plan, config
+        self.config_file = Path(config_file)
+        self.vehicle_files = vehicle_files
+        self.manifest = rd.load_manifest(self.results)
+        self.fig = Figures(self.results / "figures")
+        self.notes = yaml.safe_load(Path(notes).read_text(encoding="utf-8")) or {}
+        self.command = command
+        self.validation_rows = self.table("validation")
+        self.published = {(r["variant"], r["quantity"]): r for r in self.validation_rows
+                          if r["unit"] == "direction" and r["variant"]}
+
+    # ------------------------------------------------------------------ helpers
+    def label(self, vid: str) -> str:
+        return self.plan["labels"].get(vid, vid)
+
+    def approximate(self, vid: str) -> bool:
+        return vid in self.plan["approximate"]
+
+    def table(self, name: str) -> list[dict]:
+        return rd.read_csv(self.results / "tables" / f"{name}.csv")
+
+    def phi10(self, vid):
+        return rd.num(rd.load_lines(self.results, vid).get("phi10_deg"))
+
+    def regions(self, vid) -> list[dict]:
+        out = []
+        for r in self.table(f"regions_{vid}"):
+            count = int(float(r.get("count") or 0))
+            if r["kind"] == "region" and count == 0:
+                continue
+            absent = count == 0
+            out.append({"kind": r["kind"], "key": r["name"],
+                        "name": LINE_LABEL.get(r["name"], r["name"]) if r["kind"] == "line"
+                        else f"region {r['name']}",
+                        "n": count, "delta": None if absent else r.get("steer"),
+                        "tau": None if absent else r.get("torque"),
+                        "xi": None if absent else r.get("ratio"),
+                        "R": [rd.num(r.get("R_min_m")), rd.num(r.get("R_max_m"))],
+                        "V": [rd.num(r.get("V_min_kmh")), rd.num(r.get("V_max_kmh"))],
+                        "phi": [rd.num(r.get("roll_min_deg")), rd.num(r.get("roll_max_deg"))],
+                        "note": "does not occur" if absent else SUITABILITY.get(r["name"], "")})
+        return out
+
+    def variant_block(self, vid: str, maps: bool = True) -> dict:
+        figs = variant_figures(vid)
+        return {"id": vid, "label": self.label(vid), "phi10": self.phi10(vid),
+                "approximate": self.approximate(vid),
+                "chart": self.fig(figs["chart"]), "maps": self.fig(figs["maps"]) if maps
+                else None, "regions": self.regions(vid)}
+
+    def effect(self, row: dict, first: str) -> dict:
+        """One effect-table row: our direction per quantity beside the thesis's (joined on
+        variant and quantity), φ10 and the mean torque change, as values."""
+        cells, source = {}, ""
+        for key, col in EFFECTS:
+            pub = self.published.get((row.get("variant"), col))
+            source = source or (pub["source"] if pub else "")
+            cells[key] = {"ours": row.get(col, ""), "thesis": pub["thesis"] if pub else "",
+                          "agree": (pub["verdict"] == "agree") if pub else None}
+        return {"first": first, "variant": row.get("variant", ""),
+                "label": self.label(row.get("variant", "")), "source": source, **cells,
+                "phi10": rd.num(row.get("phi10_deg")),
+                "dphi10": rd.num(row.get("phi10_change_deg")),
+                "dtau": rd.num(row.get("torque_mean_change_Nm"))}
+
+    def study_figure(self, key: str) -> str | None:
+        spec = next((f for f in self.plan["study_figures"] if f["key"] == key), None)
+        return self.fig(spec["file"]) if spec else None
+
+    # ------------------------------------------------------------------ chapters
+    def characteristics(self) -> list[dict]:
+        return [self.variant_block(v) for v in self.plan["characteristics"]]
+
+    def design(self) -> dict:
+        rows = self.table("perturbation")
+        groups = []
+        for e in self.plan["perturbations"]:
+            mine = sorted((r for r in rows if r.get("parameter") == e["parameter"]),
+                          key=lambda r: rd.num(r.get("factor")) or 0.0)
+            groups.append({"parameter": e["parameter"],
+                           "rows": [dict(self.effect(r, ""), factor=rd.num(r["factor"]))
+                                    for r in mine]})
+        base = self.plan["perturbations"][0]["base"] if self.plan["perturbations"] else None
+        return {"groups": groups, "base": self.label(base) if base else "",
+                "base_phi10": self.phi10(base) if base else None,
+                "diff_img": self.study_figure("perturb_diff"),
+                "lines_img": self.study_figure("perturb_lines"),
+                "tornado_img": self.study_figure("tornado"),
+                "tornado": self.tornado_rows()}
+
+    def metrics(self) -> dict:
+        return metric_table_index(self.table("metrics"))
+
+    def tornado_rows(self) -> list[dict]:
+        """Per parameter: the change of each dashboard metric at its factor furthest from 1
+        on each side (low, high), for the finding under the tornado."""
+        index = self.metrics()
+        out = []
+        for e in self.plan["perturbations"]:
+            for x in (e["variants"][0], e["variants"][-1]):
+                for q, corner in [("phi10", "")] + [(q, c["key"]) for c in
+                                                    self.plan["reference_corners"]
+                                                    for q in ("torque", "ratio")]:
+                    b, m = index.get((e["base"], q, corner)), index.get((x["id"], q, corner))
+                    if b and m and b["value"] is not None and m["value"] is not None:
+                        out.append({"parameter": e["parameter"], "factor": x["factor"],
+                                    "quantity": q, "corner": corner,
+                                    "change": m["value"] - b["value"], "unit": m["unit"]})
+        return out
+
+    def dashboard(self) -> dict:
+        index = self.metrics()
+        corners = self.plan["reference_corners"]
+        cols = [("phi10", "")] + [(q, c["key"]) for c in corners for q in ("torque", "ratio")]
+        cols += [("tau0_speed", ""), ("delta0_speed", ""), ("torque_gradient", ""),
+                 ("roll_gradient", "")]
+        rows = []
+        for e in self.plan["vehicles"]:
+            for slot in ("base", "empty"):
+                vid = e[slot]
+                if vid:
+                    rows.append({"id": vid, "label": self.label(vid), "empty": slot == "empty",
+                                 "approximate": self.approximate(vid),
+                                 "values": [(index.get((vid, q, c)) or {}).get("value")
+                                            for q, c in cols]})
+        return {"columns": [{"quantity": q, "corner": c,
+                             "where": next((x["text"] for x in corners if x["key"] == c), "")}
+                            for q, c in cols], "rows": rows,
+                "img": self.study_figure("dashboard")}
+
+    def comparison(self) -> dict:
+        rows = []
+        for r in self.table("comparison"):
+            rows.append({"label": self.label(r["variant"]), "phi10": rd.num(r.get("phi10_deg")),
+                         "approximate": self.approximate(r["variant"]),
+                         "region1": [rd.num(r.get("region_I_V_min_kmh")),
+                                     rd.num(r.get("region_I_V_max_kmh"))],
+                         "tau0": [rd.num(r.get(f"tau0_V_R{x:g}_kmh"))
+                                  for x in self.plan["comparison_radii_m"]]})
+        out = []
+        for e in self.plan["vehicles"]:
+            vid = e["base"] or e["empty"]
+            out.append({"vehicle": e["vehicle"], "name": self.label(vid),
+                        "rider": self.variant_block(e["base"]) if e["base"] else None,
+                        "empty": self.variant_block(e["empty"], maps=False) if e["empty"]
+                        else None})
+        return {"vehicles": out, "rows": rows, "radii": self.plan["comparison_radii_m"],
+                "in_appendix": self.plan["vehicles_in_appendix"]}
+
+    def ev(self) -> dict:
+        rows = self.table("powertrain")
+        return {"rows": [dict(self.effect(r, self.label(r["variant"])),
+                              added=rd.num(r.get("added_mass_kg"))) for r in rows],
+                "base": self.label(rows[0]["base"]) if rows else "",
+                "diff_img": self.study_figure("bodies_diff"),
+                "lines_img": self.study_figure("bodies_lines")}
+
+    def posture(self) -> dict:
+        rows = self.table("posture")
+        out = []
+        for r in rows:
+            e = self.effect(r, r.get("label") or self.label(r["variant"]))
+            e.update(pitch=rd.num(r.get("pitch_deg")), lean=rd.num(r.get("lean_deg")),
+                     speed=rd.num(r.get("check_V_kmh")),
+                     speed_valid=r.get("check_valid") == "True")
+            out.append(e)
+        check = self.plan["posture_check"]
+        return {"rows": out, "roll": check.get("roll_deg"), "radius": check.get("radius_m"),
+                "diff_img": self.study_figure("posture_diff"),
+                "lines_img": self.study_figure("posture_lines"),
+                "speed_img": self.study_figure("posture_speed")}
+
+    def camber(self) -> dict:
+        main = self.plan["main_bank"]
+        if main is None:
+            return {"main": None}
+        sweep = []
+        for r in sorted(self.table("camber"), key=lambda r: rd.num(r.get("bank_deg")) or 0.0):
+            e = self.effect(r, rd.num(r.get("bank_deg")))
+            e["bank"] = rd.num(r.get("bank_deg"))
+            e["tau0_v"] = [rd.num(r.get(f"tau0_V_R{x:g}_kmh")) for x in self.plan["line_radii_m"]]
+            sweep.append(e)
+        return {"main": self.variant_block(main), "sweep": sweep,
+                "radii": self.plan["line_radii_m"],
+                "diff_img": self.study_figure("bank_diff"),
+                "sweep_img": self.study_figure("bank_sweep")}
+
+    def torque(self) -> dict | None:
+        vid = self.plan["torque_variant"]
+        if vid is None:
+            return None
+        df = rd.load_map(self.results, vid)
+        rows = []
+        for r in self.plan["torque_radii_m"]:
+            b = rd.torque_parts_vs_speed(df, r, step=20.0)
+            for i, s in enumerate(b["speeds"]):
+                parts = [b["parts"][k][i] for k, _ in rd.TORQUE_PARTS]
+                order = sorted(range(len(parts)), key=lambda j: -abs(parts[j]))
+                rows.append({"radius": r, "speed": s, "parts": parts, "total": b["total"][i],
+                             "dominant": rd.TORQUE_PARTS[order[0]][1],
+                             "top2": [(rd.TORQUE_PARTS[j][1], parts[j]) for j in order[:2]]})
+        return {"label": self.label(vid), "img": self.study_figure("torque_parts"),
+                "rows": rows, "names": [n for _, n in rd.TORQUE_PARTS],
+                "radii": self.plan["torque_radii_m"]}
+
+    def cause(self, row: dict) -> dict:
+        """The explanation of one flagged validation row: the first cause in
+        reports/validation_notes.yaml one of whose selectors matches the row's structured
+        fields (shell-style globs per field), else the default."""
+        for c in self.notes.get("causes") or []:
+            for sel in c.get("match") or []:
+                if all(fnmatch.fnmatchcase(str(row.get(k) or ""), str(v))
+                       for k, v in sel.items()):
+                    return c
+        return self.notes.get("default") or {"cause": "Not explained",
+                                             "text": "TODO: explain this disagreement."}
+
+    def validation(self) -> dict:
+        rows = []
+        for r in self.validation_rows:
+            flag = r["verdict"] in ("over", "disagree", "missing")
+            row = dict(r, thesis_value=rd.num(r["thesis"]), ours_value=rd.num(r["ours"]),
+                       difference=rd.num(r["difference"]), relative=rd.num(r["relative"]),
+                       flag=flag, label=self.label(r["variant"]) if r["variant"] else "")
+            if flag:
+                c = self.cause(row)
+                row.update(cause=c["cause"], note=c["text"], todo="TODO" in c["text"])
+            rows.append(row)
+        groups: dict[str, dict] = {}
+        for r in rows:
+            if r["flag"]:
+                g = groups.setdefault(r["cause"], {"cause": r["cause"], "note": r["note"],
+                                                   "todo": r["todo"], "rows": [], "cases": {}})
+                g["rows"].append(r)
+                # one entry per published case (source, variant, item): its flagged
+                # quantities listed together, so a region's six range ends take one line
+                key = (r["source"], r["variant"], r["item"] or r["quantity"])
+                c = g["cases"].setdefault(key, {"source": r["source"], "label": r["label"],
+                                                "item": r["item"], "case": r["case"],
+                                                "quantities": [], "verdicts": []})
+                c["quantities"].append(r["quantity"])
+                if r["verdict"] not in c["verdicts"]:
+                    c["verdicts"].append(r["verdict"])
+        for g in groups.values():
+            g["cases"] = list(g["cases"].values())
+        counts = {s: sum(1 for r in rows if r["verdict"] == s)
+                  for s in ("ok", "over", "agree", "disagree", "missing")}
+        for unit in ("direction", "sign"):
+            counts[f"{unit}_agree"] = sum(1 for r in rows
+                                          if r["unit"] == unit and r["verdict"] == "agree")
+            counts[f"{unit}_n"] = sum(1 for r in rows if r["unit"] == unit
+                                      and r["verdict"] in ("agree", "disagree"))
+        options = []
+        for r in self.table("options"):
+            vid = r["variant"]
+            if vid not in self.plan["options"]:
+                continue
+            options.append(dict(self.effect(r, self.label(vid)), id=vid,
+                                vehicle=r.get("vehicle"), regions=self.regions(vid),
+                                geometry=r.get("geometry"), equations=r.get("equations")))
+        repro = []
+        for r in self.table("reproduction"):
+            a, b = rd.num(r.get("phi10_ours_deg")), rd.num(r.get("phi10_thesis_program_deg"))
+            repro.append({"label": self.label(r["variant"]), "phi10": a, "phi10_prog": b,
+                          "dphi10": b - a if a is not None and b is not None else None,
+                          "speed": rd.num(r.get("speed_ours_kmh")),
+                          "speed_prog": rd.num(r.get("speed_thesis_program_kmh"))})
+        meta_path = self.results / "tables" / "reproduction.meta.json"
+        meta = rd.read_json(meta_path) if meta_path.exists() else {}
+        limits = self.table("limits")
+        return {"rows": rows, "counts": counts, "n_flag": sum(r["flag"] for r in rows),
+                "tolerance": TOLERANCE, "explanations": list(groups.values()),
+                "repro": repro, "repro_n0": rd.num(meta.get("N0_thesis_program_N")),
+                "repro_check": (meta.get("calibration") or {}).get("speed_check") or {},
+                "options": options, "options_diff_img": self.study_figure("options_diff"),
+                "options_lines_img": self.study_figure("options_lines"),
+                "parity_img": self.study_figure("validation_parity"),
+                "matrix_img": self.study_figure("validation_matrix"),
+                "limits": limits, "limit_cols": list(limits[0].keys()) if limits else []}
+
+    def model(self) -> dict:
+        from solver.metrics import DEFINITIONS
+
+        files = list(self.vehicle_files.items())
+        vt = ri.vehicle_tables(files)
+        # at most VEHICLE_COLUMNS vehicles per parameter table, so it stays on the page
+        chunks = [ri.vehicle_tables(files[i:i + VEHICLE_COLUMNS])
+                  for i in range(0, len(files), VEHICLE_COLUMNS)]
+        used = sorted({(v["geometry"], v["equations"]) for v in self.manifest})
+        try:
+            import studylib
+            rule = studylib.EFFECT_RULE
+        except ImportError:  # pragma: no cover - studylib sits beside the report package
+            rule = "see the effect tables' captions"
+        return {"vt": vt, "vt_chunks": chunks, "options_used": used, "effect_rule": rule,
+                "default": self.plan["default"],
+                "metrics": [{"quantity": q, "symbol": s, "unit": u, "text": t}
+                            for q, (s, u, t) in DEFINITIONS.items()],
+                "corners": self.plan["reference_corners"],
+                "line_radius": self.plan["line_radius_m"],
+                "gradient_radius": self.plan["gradient_radius_m"],
+                "assumptions": ri.config_assumptions(
+                    self.config_file.read_text(encoding="utf-8"))}
+
+    def appendix(self) -> dict:
+        cfg = [self.config_file] + list(self.vehicle_files.values())
+        code = ri.code_files(self.root)
+        return {"versions": ri.versions(), "digest": ri.digest(cfg, self.root),
+                "code_digest": ri.digest(code, self.root), "n_code": len(code),
+                "files": [ri.display_path(p, self.root) for p in cfg],
+                "command": self.command, "n_variants": len(self.manifest)}

@@ -1,0 +1,210 @@
+"""The report plan: which variant plays which part, as plain data.
+
+Made once from the validated config (schema defaults filled in) and the manifest, and passed
+as a parameter to every report job, so plotting and rendering read the same plan. Variants are
+grouped by what they are (spec kind, bank, model options), not by study name, so a new vehicle
+or study variant appears without template changes.
+"""
+
+from __future__ import annotations
+
+# Reference corners of the dashboard and tornado (issue 8): a slow tight turn given by roll
+# and radius, and a fast open one given by speed and radius, as a rider would set them.
+REFERENCE_CORNERS = (
+    {"key": "R30_phi15", "radius_m": 30.0, "roll_deg": 15.0, "text": "R 30 m, φ 15°"},
+    {"key": "R100_V80", "radius_m": 100.0, "speed_kmh": 80.0, "text": "R 100 m, 80 km/h"},
+)
+LINE_RADIUS_M = 50.0          # where the dashboard reads the tau0 and delta0 line speeds
+GRADIENT_RADIUS_M = 30.0      # where it reads d tau / d a_y and d phi / d a_y
+TORQUE_RADII_M = (10.0, 50.0, 150.0)
+TORQUE_VEHICLE = "grand_king"
+CHARACTERISTIC_VEHICLES = ("motorcycle1", "grand_king")
+# Above this many vehicles the per-vehicle figures go to an appendix section.
+INLINE_VEHICLES = 6
+
+
+def kind(v: dict) -> str:
+    return str((v.get("spec") or {}).get("kind", "base"))
+
+
+def bank(v: dict) -> float:
+    return float(v.get("bank_deg") or 0.0)
+
+
+def approximate(v: dict) -> bool:
+    """A variant the solver could only approximate (e.g. an empty vehicle whose rider
+    removal needed the rear inertia scaled by mass): marked wherever it appears."""
+    return bool(v.get("approximate"))
+
+
+def make_plan(manifest: list[dict], config: dict) -> dict:
+    """The plan of one report (JSON-serialisable)."""
+    maps = config["maps"]
+    default = (maps["geometry"], maps["equations"])
+
+    def opts(v):
+        return (v["geometry"], v["equations"])
+
+    def plain(v):
+        return kind(v) in ("base", "empty") and bank(v) == 0.0 and opts(v) == default
+
+    def flat_default(v):
+        return bank(v) == 0.0 and opts(v) == default
+
+    base_ids = {}
+    for v in manifest:
+        if kind(v) == "base" and flat_default(v):
+            base_ids.setdefault(v["vehicle"], v["id"])
+
+    vehicles: dict[str, dict] = {}
+    for v in manifest:
+        if plain(v):
+            e = vehicles.setdefault(v["vehicle"], {"vehicle": v["vehicle"], "base": None,
+                                                   "empty": None})
+            slot = "base" if kind(v) == "base" else "empty"
+            e[slot] = e[slot] or v["id"]
+    vehicles_list = list(vehicles.values())
+
+    perturb: dict[tuple, dict] = {}
+    for v in manifest:
+        if kind(v) == "perturb" and flat_default(v):
+            p = str(v["spec"]["parameter"])
+            e = perturb.setdefault((v["vehicle"], p), {
+                "vehicle": v["vehicle"], "parameter": p, "base": base_ids.get(v["vehicle"]),
+                "variants": []})
+            e["variants"].append({"factor": float(v["spec"]["factor"]), "id": v["id"]})
+    for e in perturb.values():
+        e["variants"].sort(key=lambda fv: fv["factor"])
+
+    def of_kind(k):
+        return [v["id"] for v in manifest if kind(v) == k and flat_default(v)]
+
+    banked = sorted((v for v in manifest if bank(v) != 0.0 and kind(v) == "base"
+                     and opts(v) == default), key=lambda v: (v["vehicle"], bank(v)))
+    camber = config.get("camber") or {}
+    main_bank = None
+    if banked:
+        want = camber.get("bank_deg")
+        main_bank = next((v["id"] for v in banked if want is not None
+                          and bank(v) == float(want)), banked[-1]["id"])
+    options = [v["id"] for v in manifest if opts(v) != default and kind(v) == "base"
+               and bank(v) == 0.0 and v["vehicle"] in base_ids]
+    torque = base_ids.get(TORQUE_VEHICLE) or next(iter(base_ids.values()), None)
+    chars = [base_ids[k] for k in CHARACTERISTIC_VEHICLES if k in vehicles and base_ids.get(k)]
+    chars = chars or [e["base"] for e in vehicles_list if e["base"]][:2]
+
+    figure_variants = [v["id"] for v in manifest if plain(v) or v["id"] == main_bank]
+    plan = {
+        "default": {"geometry": default[0], "equations": default[1]},
+        "chart_speed_kmh": [float(x) for x in maps["chart_speed_kmh"]],
+        # the radius axis spans the map grid ("start:stop:step", both ends included)
+        "chart_radius_m": [0.0, float(str(maps["radius_m"]).split(":")[1])],
+        "labels": {v["id"]: str(v.get("label") or v["id"]) for v in manifest},
+        "approximate": sorted(v["id"] for v in manifest if approximate(v)),
+        "bases": {v["id"]: base_ids.get(v["vehicle"]) for v in manifest},
+        "vehicles": vehicles_list,
+        "characteristics": chars,
+        "perturbations": list(perturb.values()),
+        "bodies": of_kind("bodies"),
+        "posture": of_kind("posture"),
+        "banked": [v["id"] for v in banked],
+        "main_bank": main_bank,
+        "options": options,
+        "torque_variant": torque,
+        "torque_radii_m": list(TORQUE_RADII_M),
+        "reference_corners": [dict(c) for c in REFERENCE_CORNERS],
+        "line_radius_m": LINE_RADIUS_M,
+        "line_radii_m": [float(r) for r in config["line_radii_m"]],
+        "comparison_radii_m": [float(r) for r in config["comparison_radii_m"]],
+        "posture_check": dict((config.get("posture") or {}).get("speed_check") or {}),
+        "gradient_radius_m": GRADIENT_RADIUS_M,
+        "vehicles_in_appendix": len(vehicles_list) > INLINE_VEHICLES,
+        "figure_variants": figure_variants,
+    }
+    metric_ids = [i for e in vehicles_list for i in (e["base"], e["empty"]) if i]
+    metric_ids += [x["id"] for e in plan["perturbations"] for x in e["variants"]]
+    metric_ids += [e["base"] for e in plan["perturbations"] if e["base"]]
+    plan["metric_variants"] = list(dict.fromkeys(metric_ids))
+    plan["study_figures"] = study_figures(plan)
+    return plan
+
+
+def variant_figures(vid: str) -> dict[str, str]:
+    return {"maps": f"{vid}_maps.png", "chart": f"{vid}_chart.png"}
+
+
+def study_figures(plan: dict) -> list[dict]:
+    """Every study figure: {'key', 'file' (under results/figures/), 'type', 'variants'}; each
+    is drawn by its own job from the variants it lists (plus the tables its type reads)."""
+    figs = []
+
+    def add(key, typ, variants, **extra):
+        figs.append({"key": key, "file": f"study-{key}.png", "type": typ,
+                     "variants": sorted(set(v for v in variants if v)),
+                     "tables": extra.pop("tables", []), **extra})
+
+    if any(e["base"] for e in plan["vehicles"]):
+        add("dashboard", "dashboard", [], tables=["metrics"])
+    if plan["perturbations"]:
+        ids = [x["id"] for e in plan["perturbations"] for x in e["variants"]]
+        ids += [e["base"] for e in plan["perturbations"]]
+        add("tornado", "tornado", [], tables=["metrics"])
+        add("perturb_diff", "perturb_diff", ids)
+        add("perturb_lines", "perturb_lines", ids)
+    for study in ("bodies", "posture"):
+        ids = plan[study]
+        if ids:
+            add(f"{study}_diff", "diff", ids + [plan["bases"][i] for i in ids])
+            add(f"{study}_lines", "overlay", ids + [plan["bases"][i] for i in ids])
+    if plan["posture"]:
+        add("posture_speed", "posture_speed", [], tables=["posture", "validation"])
+    if plan["banked"]:
+        main = plan["main_bank"]
+        add("bank_diff", "diff", plan["banked"] + [plan["bases"][main]])
+        add("bank_sweep", "bank_sweep", [], tables=["camber"])
+    if plan["options"]:
+        ids = plan["options"] + [plan["bases"][i] for i in plan["options"]]
+        add("options_diff", "diff", ids)
+        add("options_lines", "overlay", ids)
+    if plan["torque_variant"]:
+        add("torque_parts", "torque_parts", [plan["torque_variant"]])
+    add("validation_parity", "parity", [], tables=["validation"])
+    add("validation_matrix", "agreement", [], tables=["validation"])
+    return figs
+
+
+def job_plan(plan: dict, ids, keep=()) -> dict:
+    """The part of the plan one figure job needs: labels and marks of its own variants only,
+    so adding a vehicle reruns only the jobs it touches (Snakemake reruns a job whose
+    params change). `keep` names the lists the job also needs (e.g. 'vehicles')."""
+    ids = set(ids) | {plan["bases"].get(i) for i in ids} - {None}
+    lists = {"vehicles", "perturbations", "bodies", "posture", "banked", "options",
+             "figure_variants", "study_figures", "metric_variants", "characteristics"}
+    out = {k: v for k, v in plan.items() if k not in lists or k in keep}
+    out["labels"] = {k: v for k, v in plan["labels"].items() if k in ids}
+    out["approximate"] = [v for v in plan["approximate"] if v in ids]
+    out["bases"] = {k: v for k, v in plan["bases"].items() if k in ids}
+    return out
+
+
+def figure_job(plan: dict, key: str) -> dict:
+    """The plan slice of one study figure (its spec included as `figure`)."""
+    spec = next(f for f in plan["study_figures"] if f["key"] == key)
+    keep = {"dashboard": ("vehicles",), "tornado": ("perturbations",),
+            "perturb_diff": ("perturbations",), "perturb_lines": ("perturbations",),
+            "diff": ("bodies", "posture", "banked", "options"),
+            "overlay": ("bodies", "posture", "options")}.get(spec["type"], ())
+    ids = list(spec["variants"])
+    if spec["type"] == "dashboard":
+        ids += [i for e in plan["vehicles"] for i in (e["base"], e["empty"]) if i]
+    if spec["type"] == "tornado":
+        ids += [x["id"] for e in plan["perturbations"] for x in e["variants"]]
+    out = job_plan(plan, ids, keep)
+    out["figure"] = spec
+    return out
+
+
+def figure_tables(plan: dict, key: str, tables: dict) -> dict:
+    """name -> path of the tables one study figure reads (those this run writes)."""
+    spec = next(f for f in plan["study_figures"] if f["key"] == key)
+    return {name: tables[name] for name in spec["tables"] if name in tables}

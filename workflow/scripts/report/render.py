@@ -1,0 +1,188 @@
+"""Render reports/report.html from results/, the config and the plan with jinja2.
+
+One self-contained file: figures embedded as base64 PNG, CSS inline, no script, no fetch.
+Chapters, figures and tables are numbered automatically; cross-references resolve in a second
+pass, so a reference to a later figure works and an unknown reference is an error. Numbers
+reach the templates as numbers and are formatted only there, by the filters below.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import jinja2
+from markupsafe import Markup, escape
+
+from . import context as rctx
+from .findings import findings
+
+ROOT = Path(__file__).resolve().parents[3]
+TEMPLATES = ROOT / "reports" / "templates"
+NOTES = ROOT / "reports" / "validation_notes.yaml"
+DEFAULT_COMMAND = "snakemake --cores 2"
+DIRECTION = {"up": "↑ up", "down": "↓ down", "unchanged": "= unchanged", "mixed": "↕ mixed",
+             "absent": "– absent", "": "–"}
+
+
+class Numbering:
+    """Chapter / figure / table numbers, and references to them from the previous pass."""
+
+    def __init__(self, known: dict | None = None):
+        self.known = known
+        self.labels: dict[str, str] = {}
+        self.toc: list[tuple[str, str, str]] = []
+        self.chapter_no = 0
+        self.appendix_no = 0
+        self.current = ""
+        self.counts = {"fig": 0, "tab": 0}
+
+    def _label(self, key: str, value: str) -> str:
+        if key in self.labels:
+            raise ValueError(f"report label used twice: {key!r}")
+        self.labels[key] = value
+        return value
+
+    def chapter(self, key: str, title: str) -> str:
+        self.chapter_no += 1
+        self.current = str(self.chapter_no)
+        self.counts = {"fig": 0, "tab": 0}
+        self.toc.append((key, self.current, title))
+        return self._label(key, self.current)
+
+    def appendix(self, key: str, title: str) -> str:
+        self.current = chr(ord("A") + self.appendix_no)
+        self.appendix_no += 1
+        self.counts = {"fig": 0, "tab": 0}
+        self.toc.append((key, f"Appendix {self.current}", title))
+        return self._label(key, self.current)
+
+    def fig(self, key: str) -> str:
+        self.counts["fig"] += 1
+        return self._label(key, f"{self.current}.{self.counts['fig']}")
+
+    def tab(self, key: str) -> str:
+        self.counts["tab"] += 1
+        return self._label(key, f"{self.current}.{self.counts['tab']}")
+
+    def ref(self, key: str) -> str:
+        if self.known is None:
+            return "?"
+        if key not in self.known:
+            raise KeyError(f"reference to unknown report label {key!r}")
+        return self.known[key]
+
+    def n(self, prefix: str) -> int:
+        return sum(1 for k in self.labels if k.startswith(prefix))
+
+
+# --------------------------------------------------------------------------- filters
+def fmt_number(v, digits: int = 1, signed: bool = False) -> str:
+    """A number with `digits` decimals ('–' for none); never '-0.0'."""
+    if v is None or isinstance(v, str):
+        return "–" if v in (None, "") else str(v)
+    text = f"{v:+.{digits}f}" if signed else f"{v:.{digits}f}"
+    if float(text) == 0:
+        text = f"{0:.{digits}f}"
+    return text
+
+
+def fmt_general(v) -> str:
+    """A parameter value as given: up to 6 significant digits."""
+    if v is None:
+        return "–"
+    if isinstance(v, bool) or not isinstance(v, (int, float)):
+        return str(v)
+    return f"{v:.6g}"
+
+
+def fmt_range(pair, digits: int = 0) -> str:
+    lo, hi = pair
+    if lo is None or hi is None:
+        return "–"
+    a, b = fmt_number(lo, digits), fmt_number(hi, digits)
+    return a if a == b else f"{a}–{b}"
+
+
+def fmt_pair(pair) -> str:
+    return " / ".join(fmt_general(v) for v in pair)
+
+
+def fmt_percent(v, digits: int = 1) -> str:
+    return "–" if v is None else f"{100 * v:.{digits}f} %"
+
+
+def fmt_direction(word) -> str:
+    return DIRECTION.get(word or "", word)
+
+
+def dotted_key(key: str) -> Markup:
+    """A dotted config key that may break only after a dot (never mid-word)."""
+    parts = str(key).split(".")
+    return Markup("<wbr>").join(escape(p + ("." if i < len(parts) - 1 else ""))
+                                for i, p in enumerate(parts))
+
+
+def environment() -> jinja2.Environment:
+    env = jinja2.Environment(
+        loader=jinja2.FileSystemLoader(str(TEMPLATES)),
+        autoescape=True,
+        undefined=jinja2.StrictUndefined,
+        trim_blocks=True,
+        lstrip_blocks=True,
+        keep_trailing_newline=True,
+    )
+    env.filters.update(
+        slug=lambda s: "".join(c if c.isalnum() else "-" for c in str(s)).lower(),
+        num=fmt_number, gen=fmt_general, rng=fmt_range, pair=fmt_pair, pct=fmt_percent,
+        arrow=fmt_direction, dotted=dotted_key)
+    return env
+
+
+def _measurement(results: Path, embed, labels: dict) -> dict:
+    """The chapter 'Model against measurement' (workflow/scripts/measurement_report.py)."""
+    import measurement_report
+
+    return measurement_report.chapter(results, embed, labels)
+
+
+def build(results: Path, plan: dict, config: dict, config_file: Path, vehicle_files: dict,
+          command: str = DEFAULT_COMMAND, notes: Path = NOTES) -> tuple[str, dict]:
+    c = rctx.Context(results, plan, config, config_file, vehicle_files, notes, command, ROOT)
+    data = {
+        "plan": plan, "characteristics": c.characteristics(), "design": c.design(),
+        "dashboard": c.dashboard(), "comparison": c.comparison(), "ev": c.ev(),
+        "posture": c.posture(), "camber": c.camber(), "torque": c.torque(),
+        "validation": c.validation(), "model": c.model(), "appendix": c.appendix(),
+        "manifest": c.manifest,
+        "measurement": _measurement(results, c.fig, plan["labels"]),
+    }
+    data["findings"] = findings(data)
+    template = environment().get_template("report.html.j2")
+    first = Numbering()
+    template.render(num=first, **data)
+    final = Numbering(known=first.labels)
+    html = template.render(num=final, toc=first.toc, **data)
+    stats = {"chapters": sum(1 for _, n, _ in first.toc if not n.startswith("Appendix")),
+             "appendices": sum(1 for _, n, _ in first.toc if n.startswith("Appendix")),
+             "figures": first.n("fig-"), "tables": first.n("tab-"),
+             "figure_files": len(set(c.fig.used))}
+    return html, stats
+
+
+def write(html: str, out: Path) -> None:
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_suffix(out.suffix + ".tmp")
+    tmp.write_text(html, encoding="utf-8", newline="\n")
+    tmp.replace(out)
+
+
+def main(inputs, outputs, params) -> None:
+    """inputs: manifest, config, vehicles (files); params: plan, config (validated), command,
+    vehicle_files (id -> path)."""
+    html, stats = build(Path(inputs.manifest).parent, params.plan, params.config,
+                        Path(inputs.config), {k: Path(v) for k, v in
+                                              params.vehicle_files.items()}, params.command)
+    write(html, Path(outputs.html))
+    return f"{outputs.html}: {len(html.encode())} bytes, " + \
+        ", ".join(f"{k} {v}" for k, v in stats.items())

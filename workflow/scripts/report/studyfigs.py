@@ -1,0 +1,316 @@
+"""The study figures of the plan, one per job: each leads with the study's answer (differences
+from the base on one diverging scale per study, the tornado, the dashboard), the line
+overlays second; plus the posture speeds, the bank sweep, the torque breakdown and the
+validation pictures. Everything is read from results/ as structured data."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from . import data as rd
+from . import figures
+from .metrics_table import metric_table_index
+
+# The differences each comparison study shows, and the smallest colour limit (so that a
+# study whose changes are all tiny is not drawn as if they were large).
+DIFF_COLUMNS = [
+    {"key": "d_tau", "field": "steering_torque", "label": "Δτ (N m)", "floor": 0.1},
+    {"key": "d_inv_xi", "field": "inv_ratio", "label": "Δ(1/ξ) (–)", "floor": 0.02},
+]
+METRIC_TITLES = {
+    "phi10": "φ10", "torque": "τ", "ratio": "ξ", "tau0_speed": "V of τ0 line",
+    "delta0_speed": "V of δ0 line", "torque_gradient": "dτ/da_y", "roll_gradient": "dφ/da_y",
+}
+
+
+def _with_inverse_ratio(df):
+    if "inv_ratio" not in df:
+        df = df.copy()
+        with np.errstate(divide="ignore"):
+            r = df["steering_ratio"].to_numpy(float)
+            df["inv_ratio"] = np.where(np.isinf(r), 0.0, 1.0 / r)
+    return df
+
+
+def _load(results: Path, vid: str):
+    return _with_inverse_ratio(rd.load_map(results, vid))
+
+
+def _differences(results: Path, pairs: list[tuple[str, str]]) -> list[dict]:
+    out = []
+    for vid, base in pairs:
+        bm, vm = _load(results, base), _load(results, vid)
+        entry = {}
+        for col in DIFF_COLUMNS:
+            R, V, D = rd.difference_on_base(bm, vm, col["field"])
+            entry.update(R=R, V=V, **{col["key"]: D})
+        out.append(entry)
+    return out
+
+
+def _columns(entries: list[dict]) -> list[dict]:
+    return [dict(c, limit=figures.symmetric_limit([e[c["key"]] for e in entries], c["floor"]))
+            for c in DIFF_COLUMNS]
+
+
+def _phi10(results, vid):
+    v = rd.load_lines(results, vid).get("phi10_deg")
+    return None if v is None else float(v)
+
+
+def _dphi10_text(results, vid, base):
+    a, b = _phi10(results, vid), _phi10(results, base)
+    return "Δφ10 –" if a is None or b is None else f"Δφ10 {a - b:+.1f}°"
+
+
+def _label(plan, vid):
+    mark = " (approx.)" if vid in plan["approximate"] else ""
+    return plan["labels"].get(vid, vid) + mark
+
+
+def perturb_diff(results, plan, spec, tables):
+    pairs, meta = [], []
+    ncols = 4
+    for e in plan["perturbations"]:
+        for x in e["variants"]:
+            k = len(pairs)
+            pairs.append((x["id"], e["base"]))
+            meta.append({"row": k // ncols, "col": k % ncols,
+                         "title": f"{e['parameter']} ×{x['factor']:g}, "
+                                  f"{_dphi10_text(results, x['id'], e['base'])}"})
+    entries = _differences(results, pairs)
+    cols = _columns(entries)[:1]   # Δτ: the 1/ξ changes are in the tornado and tables
+    panels = [dict(m, **e) for m, e in zip(meta, entries, strict=True)]
+    base = plan["perturbations"][0]["base"]
+    return figures.diff_grid_figure(
+        panels, -(-len(panels) // ncols), ncols, cols,
+        f"{_label(plan, base)}: steering-torque change from the base, same (R_c, V)",
+        panel_size=(2.5, 1.75))
+
+
+def perturb_lines(results, plan, spec, tables):
+    panels = []
+    for e in plan["perturbations"]:
+        for x in e["variants"]:
+            panels.append({"title": f"{e['parameter']} ×{x['factor']:g}",
+                           "base": rd.load_lines(results, e["base"]),
+                           "variant": rd.load_lines(results, x["id"])})
+    ncols = max(len(e["variants"]) for e in plan["perturbations"])
+    return figures.lines_grid_figure(panels, ncols, "Characteristic lines, scaled against "
+                                     "the base (black)", panel_size=(2.5, 1.8))
+
+
+def _study_ids(plan, spec):
+    """The study's own variants (not the bases) in plan order."""
+    key = spec["key"]
+    if key.startswith("bodies"):
+        return plan["bodies"]
+    if key.startswith("posture"):
+        return plan["posture"]
+    if key.startswith("bank"):
+        return plan["banked"]
+    return plan["options"]
+
+
+def diff(results, plan, spec, tables):
+    ids = _study_ids(plan, spec)
+    pairs = [(v, plan["bases"][v]) for v in ids]
+    entries = _differences(results, pairs)
+    cols = _columns(entries)
+    ncols = 2 if len(ids) > 1 else 1
+    panels = [dict(e, row=i // ncols, col=i % ncols,
+                   title=f"{_short(plan, v)}, {_dphi10_text(results, v, plan['bases'][v])}")
+              for i, (v, e) in enumerate(zip(ids, entries, strict=True))]
+    return figures.diff_grid_figure(
+        panels, -(-len(ids) // ncols), ncols, cols,
+        f"Change from {_label(plan, plan['bases'][ids[0]])} at the same (R_c, V)",
+        panel_size=(2.6, 1.9))
+
+
+def _short(plan, vid):
+    """A variant's label without its vehicle's name in front (the figure title has it)."""
+    label, base = _label(plan, vid), plan["labels"].get(plan["bases"].get(vid) or "", "")
+    for sep in (": ", ", "):
+        if base and label.startswith(base + sep):
+            return label[len(base) + len(sep):]
+    return label
+
+
+def overlay(results, plan, spec, tables):
+    ids = _study_ids(plan, spec)
+    panels = [{"title": _short(plan, v), "base": rd.load_lines(results, plan["bases"][v]),
+               "variant": rd.load_lines(results, v)} for v in ids]
+    return figures.lines_grid_figure(panels, min(2, len(ids)),
+                                     f"Characteristic lines against "
+                                     f"{_label(plan, plan['bases'][ids[0]])} (black)")
+
+
+def tornado(results, plan, spec, tables):
+    index = metric_table_index(tables["metrics"])
+    panels, missing = [], []
+    for q, corner, text in [("phi10", "", "φ10")] + [
+            (q, c["key"], f"{METRIC_TITLES[q]} at {c['text']}")
+            for c in plan["reference_corners"] for q in ("torque", "ratio")]:
+        rows = []
+        for e in plan["perturbations"]:
+            lows = [x for x in e["variants"] if x["factor"] < 1]
+            highs = [x for x in e["variants"] if x["factor"] > 1]
+            # the factor furthest from 1 on each side (the thesis's x0.8 / x1.2 unless extra
+            # factors widen it)
+            rows.append({"parameter": e["parameter"],
+                         "low": _change(index, e["base"], lows[0]["id"] if lows else None,
+                                        q, corner),
+                         "high": _change(index, e["base"], highs[-1]["id"] if highs else None,
+                                         q, corner),
+                         "label": f"{e['parameter']} ×{lows[0]['factor']:g}/"
+                                  f"{highs[-1]['factor']:g}" if lows and highs
+                         else e["parameter"]})
+        unit = "deg" if q == "phi10" else ("N m" if q == "torque" else "–")
+        if any(r["low"] is not None or r["high"] is not None for r in rows):
+            panels.append({"title": text, "xlabel": f"change from the base ({unit})",
+                           "rows": rows})
+        else:
+            missing.append(text)
+    title = "Perturbed parameters ranked by their effect"
+    if missing:  # said in the figure, not silently left out
+        title += f"\nnot shown (base or every variant beyond the envelope): {', '.join(missing)}"
+    return figures.tornado_figure(panels, title)
+
+
+def _change(index, base, vid, q, corner):
+    b, m = index.get((base, q, corner)), index.get((vid, q, corner)) if vid else None
+    if b is None or m is None or b["value"] is None or m["value"] is None:
+        return None
+    return m["value"] - b["value"]
+
+
+def dashboard(results, plan, spec, tables):
+    index = metric_table_index(tables["metrics"])
+    vehicles = [{"name": _label(plan, e["base"] or e["empty"]), "ids": (e["base"], e["empty"]),
+                 "approximate": tuple(i in plan["approximate"] for i in (e["base"],
+                                                                          e["empty"]))}
+                for e in plan["vehicles"]]
+    specs = [("phi10", "", "φ10")]
+    specs += [(q, c["key"], f"{METRIC_TITLES[q]} at {c['text']}")
+              for c in plan["reference_corners"] for q in ("torque", "ratio")]
+    specs += [(q, "", f"{METRIC_TITLES[q]} at R {plan['line_radius_m']:g} m")
+              for q in ("tau0_speed", "delta0_speed")]
+    specs += [(q, "", f"{METRIC_TITLES[q]} at R {plan['gradient_radius_m']:g} m")
+              for q in ("torque_gradient", "roll_gradient")]
+    metrics = []
+    for q, corner, title in specs:
+        values = [tuple(_value(index, i, q, corner) if i else None for i in v["ids"])
+                  for v in vehicles]
+        unit = next((m["unit"] for m in index.values() if m["quantity"] == q), "")
+        metrics.append({"title": title, "unit": unit, "values": values})
+    return figures.dashboard_figure(vehicles, metrics, "Vehicle dashboard")
+
+
+def _value(index, vid, q, corner=""):
+    m = index.get((vid, q, corner))
+    return None if m is None else m["value"]
+
+
+def posture_speed(results, plan, spec, tables):
+    rows = tables["posture"]
+    labels = [r.get("label") or r["variant"] for r in rows]
+    vals = [rd.num(r.get("check_V_kmh")) if r.get("check_valid") == "True" else None
+            for r in rows]
+    published = {r["variant"]: rd.num(r["thesis"]) for r in tables["validation"]
+                 if r["study"] == "posture" and r["quantity"] == "speed"}
+    thesis = [published.get(r["variant"]) for r in rows]
+    check = plan.get("posture_check") or {}
+    return figures.bars_figure(
+        labels, vals, "Speed V (km/h)",
+        f"Speed at R = {check.get('radius_m', 30):g} m, φ = {check.get('roll_deg', 15):g}° "
+        "by rider posture", ref=thesis if any(v is not None for v in thesis) else None,
+        label="this model", ref_label="thesis (Fig 5-15)")
+
+
+def bank_sweep(results, plan, spec, tables):
+    rows = sorted(tables["camber"], key=lambda r: rd.num(r.get("bank_deg")) or 0.0)
+    xs = [rd.num(r.get("bank_deg")) for r in rows]
+    speeds = {}
+    for radius in plan["line_radii_m"]:
+        for line, name in (("tau0", "τ0"), ("xi_inf", "ξ∞ = δ0")):
+            speeds[f"{name} at R = {radius:g} m"] = [rd.num(r.get(f"{line}_V_R{radius:g}_kmh"))
+                                                    for r in rows]
+    return figures.sweep_figure(
+        xs, [("φ10 (deg)", {"φ10": [rd.num(r.get("phi10_deg")) for r in rows]}),
+             ("Speed of the line (km/h)", speeds)],
+        "Road bank angle (deg, > 0 toward the centre)", "Road camber sweep")
+
+
+def torque_parts(results, plan, spec, tables):
+    vid = plan["torque_variant"]
+    df = rd.load_map(results, vid)
+    blocks = [rd.torque_parts_vs_speed(df, r) for r in plan["torque_radii_m"]]
+    return figures.torque_parts_figure(blocks, f"{_label(plan, vid)}: the seven "
+                                       "steering-torque parts")
+
+
+UNIT_TITLES = {"deg": "angles", "km/h": "speeds", "m": "radii"}
+
+
+def parity(results, plan, spec, tables):
+    from .validation import TOLERANCE
+
+    groups = {}
+    for r in tables["validation"]:
+        th, ours = rd.num(r["thesis"]), rd.num(r["ours"])
+        if r["unit"] not in UNIT_TITLES or th is None or ours is None:
+            continue
+        groups.setdefault(r["unit"], []).append(
+            {"thesis": th, "ours": ours, "over": r["verdict"] == "over",
+             "label": f"{r['source'].replace('Table ', 'T')} {r['item']} "
+                      f"{r['quantity'].replace('_', ' ')}" if r["item"] else r["case"]})
+    out = [{"unit": u, "title": UNIT_TITLES[u], "points": pts}
+           for u, pts in sorted(groups.items(), key=lambda kv: list(UNIT_TITLES).index(kv[0]))]
+    if not out:
+        out = [{"unit": "–", "title": "no published number", "points": []}]
+    return figures.parity_figure(out, TOLERANCE, "Published values against this model")
+
+
+AGREEMENT_COLUMNS = [("torque", "torque"), ("tau0_line", "τ0 line"), ("ratio", "ratio"),
+                     ("xi_inf_line", "ξ∞ line")]
+ARROW = {"up": "↑", "down": "↓", "unchanged": "=", "mixed": "↕", "absent": "–", "": "·"}
+
+
+def agreement(results, plan, spec, tables):
+    rows, cells = [], {}
+    keys = [k for k, _ in AGREEMENT_COLUMNS]
+    for r in tables["validation"]:
+        if r["unit"] != "direction":
+            continue
+        name = f"{r['source']}: {r['item']}"
+        if name not in rows:
+            rows.append(name)
+        cells[(rows.index(name), keys.index(r["quantity"]))] = {
+            "verdict": r["verdict"],
+            "text": f"{ARROW.get(r['ours'], r['ours'])} / {ARROW.get(r['thesis'], '')}"}
+    if not rows:
+        rows = ["no effect direction published"]
+    return figures.agreement_figure(rows, [c for _, c in AGREEMENT_COLUMNS], cells,
+                                    "Effect directions: ours / thesis")
+
+
+MAKERS = {"perturb_diff": perturb_diff, "perturb_lines": perturb_lines, "diff": diff,
+          "overlay": overlay, "tornado": tornado, "dashboard": dashboard,
+          "posture_speed": posture_speed, "bank_sweep": bank_sweep,
+          "torque_parts": torque_parts, "parity": parity, "agreement": agreement}
+
+
+def draw(results: Path, plan: dict, spec: dict, tables: dict, out: Path) -> None:
+    figures.configure(plan)
+    figures.save(MAKERS[spec["type"]](results, plan, spec, tables), out)
+
+
+def main(inputs, outputs, params) -> str:
+    """One study figure: params.plan (plan.figure_job), params.tables (name -> csv)."""
+    plan = params.plan
+    spec = plan["figure"]
+    tables = {name: rd.read_csv(path) for name, path in dict(params.tables).items()}
+    draw(Path(params.results), plan, spec, tables, Path(outputs.figure))
+    return str(outputs.figure)

@@ -1,0 +1,120 @@
+"""results/tables/validation.csv: every published value of SPEC section 4 beside ours, one row
+per (source, study, variant, item, quantity) with numbers kept as numbers.
+
+Columns: source (thesis table / section), study (our study table), variant (our variant id),
+item (effect case or region / line name; empty for single values), quantity, unit, thesis,
+ours, difference (ours - thesis, numbers only), relative (|ours - thesis| / max of both),
+verdict (ok / over / agree / disagree / missing) and case (display text of the row, never
+parsed back). Numeric rows are 'over' when relative > TOLERANCE.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import yaml
+
+from . import data
+
+TOLERANCE = 0.05
+COLUMNS = ["source", "study", "variant", "item", "quantity", "unit", "thesis", "ours",
+           "difference", "relative", "verdict", "case"]
+DIRECTIONS = (("torque", "steering torque"), ("tau0_line", "τ0 line"),
+              ("ratio", "steering ratio"), ("xi_inf_line", "ξ∞ line"))
+RANGES = {"R": ("R_min_m", "R_max_m", "m"), "V": ("V_min_kmh", "V_max_kmh", "km/h"),
+          "roll": ("roll_min_deg", "roll_max_deg", "deg")}
+SIGN_COLUMNS = ("steer", "torque", "ratio")
+
+
+def _find(rows: list[dict], where: dict) -> dict | None:
+    for row in rows:
+        if all(str(row.get(k)) == str(v) for k, v in where.items()):
+            return row
+    return None
+
+
+def numeric_verdict(thesis: float, ours: float | None) -> tuple[float | None, float | None, str]:
+    """(difference, relative, verdict) of one published number against ours."""
+    if ours is None or not math.isfinite(ours):
+        return None, None, "missing"
+    denom = max(abs(thesis), abs(ours))
+    rel = 0.0 if denom == 0 else abs(ours - thesis) / denom
+    return round(ours - thesis, 6), round(rel, 6), ("over" if rel > TOLERANCE else "ok")
+
+
+def _row(**kw) -> dict:
+    out = dict.fromkeys(COLUMNS, None)
+    out.update(kw)
+    return out
+
+
+def _sign_class(text: str) -> str:
+    """Our sign or ratio-class cell; several classes at once read as 'mixed'."""
+    return "mixed" if " / " in text else text
+
+
+def build_rows(thesis: dict, tables: dict[str, list[dict]],
+               regions: dict[str, tuple[str, list[dict]]]) -> list[dict]:
+    """`tables`: study name -> rows; `regions`: thesis variant key -> (variant id, rows)."""
+    rows = []
+    for it in thesis["scalars"]:
+        found = _find(tables.get(it["table"], []), it["where"])
+        ours = data.num(found.get(it["column"])) if found else None
+        diff, rel, verdict = numeric_verdict(float(it["thesis"]), ours)
+        rows.append(_row(source=it["source"], study=it["table"],
+                         variant=found["variant"] if found else "", item="",
+                         quantity=it["quantity"], unit=it["unit"], thesis=float(it["thesis"]),
+                         ours=ours, difference=diff, relative=rel, verdict=verdict,
+                         case=it["case"]))
+    for it in thesis["effects"]:
+        found = _find(tables.get(it["table"], []), it["where"])
+        for key, text in DIRECTIONS:
+            ours = found.get(key, "") if found else ""
+            if ours in ("up", "down", "unchanged"):
+                verdict = "agree" if ours == it[key] else "disagree"
+            else:  # absent / mixed / not computed: no direction to compare
+                verdict = "missing"
+            rows.append(_row(source=it["source"], study=it["table"],
+                             variant=found["variant"] if found else "", item=it["name"],
+                             quantity=key, unit="direction", thesis=it[key], ours=ours or "",
+                             verdict=verdict, case=f"{it['name']}: {text}"))
+    for it in thesis["regions"]:
+        vid, ours_rows = regions.get(it["variant"], ("", []))
+        by_name = {r["name"]: r for r in ours_rows}
+        for name, quantities in it["rows"].items():
+            ours_row = by_name.get(name)
+            found = bool(ours_row) and int(float(ours_row.get("count") or 0)) > 0
+            quantities = dict(quantities)
+            signs = quantities.pop("signs", None)
+            if signs:
+                ours = " / ".join(_sign_class(ours_row[c]) for c in SIGN_COLUMNS) if found \
+                    else ""
+                theirs = " / ".join(signs)
+                rows.append(_row(source=it["source"], study="regions", variant=vid, item=name,
+                                 quantity="signs", unit="sign", thesis=theirs, ours=ours,
+                                 verdict=("agree" if ours == theirs else "disagree") if found
+                                 else "missing",
+                                 case=f"{it['name']}, {name}: signs of δ / τ / ξ"))
+            for q, (lo, hi) in quantities.items():
+                col_lo, col_hi, unit = RANGES[q]
+                for end, col, value in (("min", col_lo, lo), ("max", col_hi, hi)):
+                    ours = data.num(ours_row.get(col)) if found else None
+                    diff, rel, verdict = numeric_verdict(float(value), ours)
+                    rows.append(_row(source=it["source"], study="regions", variant=vid,
+                                     item=name, quantity=f"{q}_{end}", unit=unit,
+                                     thesis=float(value), ours=ours, difference=diff,
+                                     relative=rel, verdict=verdict,
+                                     case=f"{it['name']}, {name}: {q} {end}"))
+    return rows
+
+
+def main(inputs, outputs, params) -> str:
+    thesis = yaml.safe_load(Path(inputs.thesis).read_text(encoding="utf-8"))
+    tables = {name: data.read_csv(path) for name, path in params.tables.items()}
+    files = {Path(p).name: p for p in inputs.regions}
+    regions = {key: (vid, data.read_csv(files[f"regions_{vid}.csv"]))
+               for key, vid in params.regions.items()}
+    rows = build_rows(thesis, tables, regions)
+    data.write_table(outputs.table, COLUMNS, rows)
+    return f"{outputs.table}: {len(rows)} rows"

@@ -1,0 +1,24 @@
+"""The figures of one variant: the four contour maps (2 x 2) and the characteristic chart."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from . import data as rd
+from . import figures
+
+
+def draw(results: Path, plan: dict, vid: str, out_maps: Path, out_chart: Path) -> None:
+    figures.configure(plan)
+    label = plan["labels"].get(vid, vid) + (" (approximate)" if vid in plan["approximate"]
+                                            else "")
+    df = rd.load_map(results, vid)
+    figures.save(figures.maps_figure(df, label), out_maps)
+    figures.save(figures.chart_figure(df, rd.load_lines(results, vid), label), out_chart)
+
+
+def main(inputs, outputs, params) -> str:
+    """inputs: map, lines; outputs: maps, chart; params: plan, variant."""
+    draw(Path(inputs.map).parent.parent, params.plan, params.variant, Path(outputs.maps),
+         Path(outputs.chart))
+    return f"{outputs.maps}, {outputs.chart}"
