@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
-from test_report_fixtures import CONFIG_YAML, make_plan, validated_config
+from test_report_fixtures import CONFIG_YAML, validated_config
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "workflow" / "scripts"))

@@ -13,7 +13,7 @@ if _SCRIPTS not in _sys.path:
 from report import inputs as _ri  # noqa: E402
 from report import plan as _rp  # noqa: E402
 
-REPORT_PLAN = _rp.make_plan(MANIFEST, config)
+REPORT_PLAN = _rp.make_plan(MANIFEST, PLAN.config)
 REPORT_CONFIG = os.path.relpath(CONFIG_FILE) if os.path.isabs(CONFIG_FILE) else CONFIG_FILE
 REPORT_PACKAGE = sorted(str(p.relative_to(ROOT)) for p in (ROOT / "workflow/scripts/report").glob("*.py"))
 FIGURE_CODE = ["matplotlibrc"] + REPORT_PACKAGE
@@ -46,13 +46,13 @@ wildcard_constraints:
 
 rule variant_metrics:
     input:
-        vehicle=lambda w: VARIANTS[w.variant]["vehicle_file"],
+        vehicle=lambda w: PLAN.variants[w.variant].vehicle_file,
         solver=SOLVER_SOURCES,
         code=REPORT_PACKAGE,
     output:
         metrics="results/metrics/{variant}.json",
     params:
-        job=lambda w: SOLVE[w.variant],
+        job=lambda w: PLAN.variants[w.variant].solve_job(),
         plan=lambda w: _rp.job_plan(REPORT_PLAN, [w.variant]),
     conda:
         ENV
@@ -169,7 +169,7 @@ rule report:
         ),
     params:
         plan=REPORT_PLAN,
-        config=config,
+        config=PLAN.config,
         vehicle_files={k: str(v) for k, v in VEHICLE_FILES.items()},
         command="snakemake --cores 2"
         + ("" if REPORT_CONFIG == "config/config.yaml" else f" --configfile {REPORT_CONFIG}"),
