@@ -60,14 +60,17 @@ def check_in_browser(path: Path, screenshot: Path) -> dict:
             "print_break": print_break, "fig_break": fig_break}
 
 
-def assert_report_ok(r: dict) -> None:
+def assert_report_ok(r: dict, chapters=CHAPTERS) -> None:
+    """No console error, no fetch, every image decoded, print CSS in force; with `chapters`
+    (default: every chapter of the full report) the chapter headings in order."""
     assert r["problems"] == []
     foreign = [u for u in r["requests"] if not u.startswith(("file:", "data:"))]
     assert foreign == [], "the report fetched something"
     assert r["images"] and all(w > 0 and h > 0 for w, h in r["images"])
-    assert len(r["heads"]) == len(CHAPTERS)
-    for want, got in zip(CHAPTERS, r["heads"], strict=True):
-        assert want in got, (want, got)
+    if chapters is not None:
+        assert len(r["heads"]) == len(chapters)
+        for want, got in zip(chapters, r["heads"], strict=True):
+            assert want in got, (want, got)
     assert r["print_break"] == "page" and r["fig_break"] == "avoid"
 
 

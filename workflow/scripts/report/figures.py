@@ -169,7 +169,10 @@ def _invalid_backdrop(ax, R, V, bad) -> None:
 
 
 def maps_figure(df, title: str):
+    # fixed margins, not constrained layout: these are drawn once per variant, and the layout
+    # solver was a third of the drawing time (the figure shows the same)
     fig, axes = plt.subplots(2, 2, figsize=(11, 8.2))
+    fig.subplots_adjust(left=0.06, right=0.98, bottom=0.07, top=0.93, wspace=0.22, hspace=0.3)
     for ax, (field, label, levels, cmap, fmt) in zip(axes.ravel(), MAP_SPECS, strict=True):
         contour_map(ax, df, field, label, levels, cmap, fmt)
     fig.suptitle(tex_safe(title) + " — hatched: invalid (tyre slip beyond limit)", fontsize=10)
@@ -198,6 +201,7 @@ def draw_lines(ax, lines: dict, style_override: dict | None = None, label_suffix
 def chart_figure(df, lines: dict, title: str):
     """Characteristic chart (thesis Fig 4-8): regions shaded and labelled, the four lines."""
     fig, ax = plt.subplots(figsize=(8.4, 5.6))
+    fig.subplots_adjust(left=0.08, right=0.98, bottom=0.09, top=0.93)
     R, V, _, reg = rd.grid(df, "region", valid_only=False)
     names = [r for r in rd.REGION_ORDER if (reg == r).any()]
     ok = np.isfinite(V)
@@ -226,45 +230,11 @@ def chart_figure(df, lines: dict, title: str):
     return fig
 
 
-def overlay_figure(entries: list[tuple[str, dict]], title: str, base: str | None = None):
-    """Characteristic lines of several variants on one chart: colour = variant (the base
-    variant, labelled `base`, in black), line style = line (φ10 solid, δ0 dashed, τ0 dash-dot,
-    ξ1 dotted)."""
-    from matplotlib.lines import Line2D
-
-    fig, ax = plt.subplots(figsize=(8.4, 5.4))
-    seen = set()
-    palette = iter(OKABE[:-1] * 4)
-    colours = ["#000000" if label == base else next(palette) for label, _ in entries]
-    for i, (_, lines) in enumerate(entries):
-        colour = colours[i]
-        for name in ("phi10", "delta0", "tau0", "xi1"):
-            for poly in lines.get("lines", {}).get(name) or []:
-                pts = np.asarray(poly, dtype=float)
-                if pts.ndim != 2 or len(pts) < 2:
-                    continue
-                seen.add(name)
-                ax.plot(pts[:, 0], pts[:, 1], color=colour, ls=LINE_STYLE[name]["ls"],
-                        lw=1.4 if colour == "#000000" else 1.9, zorder=3 if colour == "#000000"
-                        else 2)
-    variants = [Line2D([], [], color=colours[i], lw=6, label=tex_safe(label))
-                for i, (label, _) in enumerate(entries)]
-    styles = [Line2D([], [], color="0.2", ls=LINE_STYLE[n]["ls"], lw=1.8,
-                     label=rd.LINE_NAMES[n]) for n in ("phi10", "delta0", "tau0", "xi1")
-              if n in seen]
-    leg = ax.legend(handles=variants, loc="upper left", title="variant", fontsize=7)
-    ax.add_artist(leg)
-    if styles:
-        ax.legend(handles=styles, loc="lower right", title="line", fontsize=7,
-                  handlelength=3.5)
-    _axes_rv(ax, title)
-    return fig
-
-
 def torque_parts_figure(blocks: list[dict], title: str):
     """Signed stacked bars of the seven steering-torque parts vs speed, one panel per radius;
     the black line with dots is the total torque the rider applies."""
-    fig, axes = plt.subplots(len(blocks), 1, figsize=(9, 3.0 * len(blocks)), squeeze=False)
+    fig, axes = plt.subplots(len(blocks), 1, figsize=(9, 3.0 * len(blocks)), squeeze=False,
+                             layout="constrained")
     colours = OKABE[:7]
     for ax, b in zip(axes[:, 0], blocks, strict=True):
         speeds = np.asarray(b["speeds"], float)
@@ -296,7 +266,7 @@ def bars_figure(labels: list[str], values: list[float | None], ylabel: str, titl
                 ref: list[float | None] | None = None, label: str = "",
                 ref_label: str = ""):
     """Bars per label; with `ref`, a second bar beside each (e.g. with rider / empty)."""
-    fig, ax = plt.subplots(figsize=(7.5, 3.8))
+    fig, ax = plt.subplots(figsize=(7.5, 3.8), layout="constrained")
     x = np.arange(len(labels))
     series = [(values, OKABE[0], label)] + ([(ref, OKABE[4], ref_label)] if ref else [])
     w = 0.8 / len(series)
@@ -319,7 +289,8 @@ def bars_figure(labels: list[str], values: list[float | None], ylabel: str, titl
 
 def sweep_figure(xs, panels: list[tuple[str, dict[str, list]]], xlabel: str, title: str):
     """One panel per (ylabel, {series label: values}); missing values leave gaps."""
-    fig, axes = plt.subplots(1, len(panels), figsize=(4.6 * len(panels), 3.8), squeeze=False)
+    fig, axes = plt.subplots(1, len(panels), figsize=(4.6 * len(panels), 3.8), squeeze=False,
+                             layout="constrained")
     i = 0
     for ax, (ylabel, series) in zip(axes[0], panels, strict=True):
         for label, ys in series.items():
@@ -462,7 +433,7 @@ def dashboard_figure(vehicles: list[dict], metrics: list[dict], title: str):
     """One bar panel per metric, two bars per vehicle (with rider, empty); hatched: an
     approximate variant; 'n/a': the state is invalid or the line does not exist."""
     n = len(metrics)
-    ncols = min(3, n)
+    ncols = min(3 if len(vehicles) <= 12 else 2, n)   # many vehicles: wider panels
     nrows = -(-n // ncols)
     width = max(3.4, 0.2 * len(vehicles) + 1.6)
     label_room = 0.09 * max((len(v["name"]) for v in vehicles), default=8)

@@ -25,6 +25,20 @@ DIRECTIONS = (("torque", "steering torque"), ("tau0_line", "τ0 line"),
 RANGES = {"R": ("R_min_m", "R_max_m", "m"), "V": ("V_min_kmh", "V_max_kmh", "km/h"),
           "roll": ("roll_min_deg", "roll_max_deg", "deg")}
 SIGN_COLUMNS = ("steer", "torque", "ratio")
+COLUMN_NOTES = {
+    "source": "thesis table, figure or section of the published value",
+    "study": "our study table the row is read from ('regions': a region table)",
+    "variant": "our variant id",
+    "item": "effect case or region / line name; empty for single values",
+    "quantity": "phi10, speed, a direction (torque, tau0_line, ratio, xi_inf_line), signs, "
+                "or a range end (R_min ... roll_max)",
+    "difference": "ours - thesis (numbers only)",
+    "relative": "|ours - thesis| / max(|ours|, |thesis|)",
+    "verdict": f"ok / over (relative > {TOLERANCE:g}) for numbers; agree / disagree for "
+               "directions and signs (rule: see the effect tables); missing where our line "
+               "or region is absent, moves both ways, or the study is not run",
+    "case": "display text of the row (never parsed)",
+}
 
 
 def _find(rows: list[dict], where: dict) -> dict | None:
@@ -117,4 +131,8 @@ def main(inputs, outputs, params) -> str:
                for key, vid in params.regions.items()}
     rows = build_rows(thesis, tables, regions)
     data.write_table(outputs.table, COLUMNS, rows)
+    data.write_json(Path(outputs.table).with_suffix(".meta.json"), {
+        "caption": "Published figures of LIN (2009) beside ours (SPEC section 4), one row per "
+                   "published value. Thesis speeds are km/h.",
+        "columns": COLUMN_NOTES})
     return f"{outputs.table}: {len(rows)} rows"
