@@ -28,9 +28,6 @@ def many(tmp_path_factory):
     cfg = {"vehicles_dir": "config/test/many",
            "maps": {"roll_deg": "0:25:5", "radius_m": "10:150:35"},
            "comparison": {"enabled": True, "empty": False}}
-    for study in ("perturbation", "powertrain", "posture", "camber", "options",
-                  "reproduction"):
-        cfg[study] = {"enabled": False}
     (run / "config/test/many.yaml").write_text(yaml.safe_dump(cfg))
     proc = snakemake(run, config="config/test/many.yaml", targets=["reports/report.html"],
                      timeout=1800)

@@ -70,12 +70,13 @@ def test_gradients_are_central_differences(gk, metrics):
 
 
 def test_options_reach_the_solver(gk):
-    thesis = {(r["quantity"], r["corner"]): r["value"] for r in vehicle_metrics(gk)}
+    thesis = {(r["quantity"], r["corner"]): r["value"]
+              for r in vehicle_metrics(gk, geometry="thesis")}
     exact = {(r["quantity"], r["corner"]): r["value"]
              for r in vehicle_metrics(gk, geometry="exact")}
     assert thesis[("torque", "R30_phi15")] != pytest.approx(exact[("torque", "R30_phi15")])
     banked = {(r["quantity"], r["corner"]): r["value"]
-              for r in vehicle_metrics(gk, bank_deg=10.0)}
+              for r in vehicle_metrics(gk, geometry="thesis", bank_deg=10.0)}
     assert banked[("phi10", "")] != pytest.approx(thesis[("phi10", "")])
     with pytest.raises(TypeError, match="unknown option"):
         vehicle_metrics(gk, geometri="exact")
