@@ -1,0 +1,288 @@
+"""Global sensitivity of the handling outputs to every vehicle and tyre parameter (issue 9).
+
+Three pieces, each independent of the vehicle so the analytic Ishigami test runs through exactly
+the code the vehicle study uses:
+- `sobol_design` / `design_rows`: Saltelli's A, B and AB matrices from one scrambled Sobol'
+  sequence of 2d dimensions (`scipy.stats.qmc`), stacked into rows that can be evaluated in any
+  number of chunks (each row is evaluated on its own, so chunking changes no result);
+- `sobol_estimate`: first-order and total indices with bootstrap confidence intervals
+  (`scipy.stats.sobol_indices` on the precomputed evaluations, Saltelli 2010 / Jansen);
+- `morris_design` / `morris_effects`: Morris elementary effects (mu, mu*, sigma), a screening
+  scipy does not offer, written here with numpy (r trajectories on a p-level grid).
+
+`vehicle_outputs(base, names, values)` evaluates the study's outputs for many samples at once
+with the batched solver (no Python loop over samples).
+"""
+
+from __future__ import annotations
+
+from contextlib import contextmanager
+
+import numpy as np
+from scipy.stats import qmc, sobol_indices
+
+from .batch import vehicle_batch
+from .states import phi10, solve
+
+
+# --------------------------------------------------------------------------- Sobol design
+def sobol_design(bounds, n, seed):
+    """A, B (n, d) and AB (d, n, d) in physical units for `bounds` (d, 2) = [lower, upper].
+
+    One Sobol' sequence of 2d dimensions gives two uncorrelated matrices (as
+    scipy.stats.sobol_indices does); AB[i] is A with column i taken from B.
+    """
+    bounds = np.asarray(bounds, dtype=float)
+    d = bounds.shape[0]
+    unit = qmc.Sobol(d=2 * d, scramble=True, seed=seed, bits=64).random(n)
+    A = qmc.scale(unit[:, :d], bounds[:, 0], bounds[:, 1])
+    B = qmc.scale(unit[:, d:], bounds[:, 0], bounds[:, 1])
+    AB = np.repeat(A[None], d, axis=0)
+    idx = np.arange(d)
+    AB[idx, :, idx] = B[:, idx].T
+    return A, B, AB
+
+
+def design_rows(A, B, AB):
+    """Every point to evaluate, stacked [A; B; AB_0; ...; AB_{d-1}]: (n (d + 2), d)."""
+    return np.concatenate([A, B, *AB], axis=0)
+
+
+def chunk_slice(total, chunks, index):
+    """Rows [start, stop) of chunk `index` of `chunks` (as numpy.array_split)."""
+    edges = np.linspace(0, total, chunks + 1).round().astype(int)
+    return int(edges[index]), int(edges[index + 1])
+
+
+def split_evaluations(f_rows, n, d):
+    """Stacked evaluations (n (d + 2), m) -> f_A, f_B (m, n) and f_AB (d, m, n)."""
+    f = np.asarray(f_rows, dtype=float)
+    if f.ndim == 1:
+        f = f[:, None]
+    f_A, f_B = f[:n].T, f[n:2 * n].T
+    f_AB = f[2 * n:].reshape(d, n, -1).transpose(0, 2, 1)
+    return f_A, f_B, f_AB
+
+
+@contextmanager
+def _seeded_global_rng(seed):
+    """scipy's SobolResult.bootstrap draws from numpy's global generator (it takes no seed):
+    seed it for reproducible intervals and put the caller's state back afterwards."""
+    state = np.random.get_state()
+    np.random.seed(seed)
+    try:
+        yield
+    finally:
+        np.random.set_state(state)
+
+
+def sobol_estimate(f_rows, n, d, *, confidence=0.95, n_resamples=200, seed=0):
+    """First-order and total indices with bootstrap (BCa) intervals, per output column.
+
+    Returns a list (one per output) of dicts with arrays S1, ST, S1_low, S1_high, ST_low,
+    ST_high (length d), or, for an output with a non-finite evaluation (an invalid state),
+    `estimated: False` and the count of such rows: no index is computed from a partial design.
+    """
+    f_A, f_B, f_AB = split_evaluations(f_rows, n, d)
+    out = []
+    for j in range(f_A.shape[0]):
+        fa, fb, fab = f_A[j:j + 1], f_B[j:j + 1], f_AB[:, j:j + 1]
+        bad = int((~np.isfinite(fa)).sum() + (~np.isfinite(fb)).sum()
+                  + (~np.isfinite(fab)).sum())
+        if bad or np.var(np.concatenate([fa, fb], axis=1)) == 0:
+            out.append({"estimated": False, "invalid_rows": bad})
+            continue
+        res = sobol_indices(func={"f_A": fa, "f_B": fb, "f_AB": fab}, n=n)
+        with _seeded_global_rng(seed):
+            boot = res.bootstrap(confidence_level=confidence, n_resamples=n_resamples)
+        out.append({
+            "estimated": True, "invalid_rows": 0,
+            "S1": np.ravel(res.first_order), "ST": np.ravel(res.total_order),
+            "S1_low": np.ravel(boot.first_order.confidence_interval.low),
+            "S1_high": np.ravel(boot.first_order.confidence_interval.high),
+            "ST_low": np.ravel(boot.total_order.confidence_interval.low),
+            "ST_high": np.ravel(boot.total_order.confidence_interval.high),
+        })
+    return out
+
+
+def convergence(f_rows, n, d, sizes):
+    """Point estimates (S1, ST) from the first n' base samples for each n' in `sizes` (powers
+    of two keep the Sobol' prefix balanced): {n': [per-output dict or None]}."""
+    f_A, f_B, f_AB = split_evaluations(f_rows, n, d)
+    out = {}
+    for size in sizes:
+        per_output = []
+        for j in range(f_A.shape[0]):
+            fa, fb, fab = f_A[j:j + 1, :size], f_B[j:j + 1, :size], f_AB[:, j:j + 1, :size]
+            if not (np.isfinite(fa).all() and np.isfinite(fb).all()
+                    and np.isfinite(fab).all()):
+                per_output.append(None)
+                continue
+            res = sobol_indices(func={"f_A": fa, "f_B": fb, "f_AB": fab}, n=size)
+            per_output.append({"S1": np.ravel(res.first_order),
+                               "ST": np.ravel(res.total_order)})
+        out[int(size)] = per_output
+    return out
+
+
+# --------------------------------------------------------------------------- Morris
+def morris_design(d, trajectories, levels, seed):
+    """Morris (1991) trajectories in the unit cube: (r, d + 1, d), and the step sign per
+    trajectory and factor (r, d) plus the factor moved at each step (r, d).
+
+    Each trajectory starts at a random point of the p-level grid that allows a step of
+    delta = p / (2 (p - 1)), then moves one factor at a time by +-delta in random order.
+    """
+    if levels < 2 or levels % 2:
+        raise ValueError(f"morris_design: levels {levels!r}: expected an even number >= 2")
+    rng = np.random.default_rng(seed)
+    delta = levels / (2.0 * (levels - 1))
+    grid = np.arange(levels // 2) / (levels - 1)          # starts from which +delta stays in
+    points = np.empty((trajectories, d + 1, d))
+    order = np.empty((trajectories, d), dtype=int)
+    signs = np.empty((trajectories, d))
+    for t in range(trajectories):          # r is small (tens): the loop is over the design
+        start = rng.choice(grid, size=d)
+        sign = rng.choice([-1.0, 1.0], size=d)
+        # a negative step starts from the mirrored level so the point stays in [0, 1]
+        x = np.where(sign > 0, start, start + delta)
+        perm = rng.permutation(d)
+        points[t, 0] = x
+        for k, i in enumerate(perm):
+            x = x.copy()
+            x[i] += sign[i] * delta
+            points[t, k + 1] = x
+        order[t], signs[t] = perm, sign
+    return points, order, signs, delta
+
+
+def morris_effects(points, order, signs, delta, y):
+    """Elementary effects of y (r, d + 1, m) per factor: mu, mu_star, sigma (m, d), in output
+    units per unit of the factor's full range (so factors of different units compare)."""
+    y = np.asarray(y, dtype=float)
+    if y.ndim == 2:
+        y = y[..., None]
+    r, _, d = points.shape
+    effects = np.empty((r, d, y.shape[2]))
+    for k in range(d):
+        i = order[:, k]
+        step = (y[:, k + 1] - y[:, k]) / (signs[np.arange(r), i] * delta)[:, None]
+        effects[np.arange(r), i] = step
+    return {"mu": effects.mean(axis=0).T, "mu_star": np.abs(effects).mean(axis=0).T,
+            "sigma": effects.std(axis=0, ddof=1).T}
+
+
+# --------------------------------------------------------------------------- vehicle outputs
+# These are the handling metrics of solver.metrics (report helper), computed for a whole batch
+# at once; they should merge into solver.metrics as its batched form once that module lands.
+OUTPUTS = {
+    "phi10": ("φ10", "deg"),
+    "torque_R30_phi15": ("τ at R 30 m, φ 15°", "N m"),
+    "ratio_R30_phi15": ("ξ at R 30 m, φ 15°", "–"),
+    "torque_R100_V80": ("τ at R 100 m, 80 km/h", "N m"),
+    "ratio_R100_V80": ("ξ at R 100 m, 80 km/h", "–"),
+    "tau0_speed_R50": ("V(τ0) at R 50 m", "km/h"),
+    "delta0_speed_R50": ("V(δ0) at R 50 m", "km/h"),
+}
+CORNERS = {"R30_phi15": {"radius_m": 30.0, "roll_deg": 15.0},
+           "R100_V80": {"radius_m": 100.0, "speed_kmh": 80.0}}
+LINE_RADIUS_M = 50.0
+LINE_SCAN_STEP_DEG = 0.5
+LINE_ITERATIONS = 30        # Illinois steps on the bracket; stops earlier at LINE_TOL_DEG
+LINE_TOL_DEG = 1e-7
+
+
+def _batch(base, names, values, column=False):
+    """The samples as a batch of shape (samples,), or (samples, 1) to broadcast against a
+    row of inputs."""
+    values = np.asarray(values, dtype=float)
+    cols = {k: values[:, i] for i, k in enumerate(names)}
+    return vehicle_batch(base, **{k: c[:, None] if column else c for k, c in cols.items()})
+
+
+def vehicle_outputs(base, names, values, *, phi10_resolution_deg=1e-3, outputs=None):
+    """Outputs (dict name -> array of len(values), NaN where invalid) of base vehicle samples
+    with parameters `names` set to the columns of `values` (samples, len(names)).
+
+    phi10 as solver.states.phi10; tau and xi from one solve per reference corner; the tau0 /
+    delta0 line speeds at R_c = 50 m as solver.metrics.line_speed: the first sign change between
+    two valid states of a 0.5 deg roll scan up to phi10, then a root in roll (Illinois method,
+    every sample at once) and the speed there. A sample that is unphysical is NaN everywhere.
+    """
+    wanted = tuple(outputs or OUTPUTS)
+    batch = _batch(base, names, values)
+    out = {}
+    p10 = phi10(batch, resolution_deg=phi10_resolution_deg)
+    out["phi10"] = p10
+    for key, corner in CORNERS.items():
+        if f"torque_{key}" not in wanted and f"ratio_{key}" not in wanted:
+            continue
+        st = solve(batch, **corner, phi10_deg=np.inf)
+        ok = st.fields["valid"]
+        out[f"torque_{key}"] = np.where(ok, st.fields["steering_torque"], np.nan)
+        out[f"ratio_{key}"] = np.where(ok, st.fields["steering_ratio"], np.nan)
+    lines = [(f"{q}_R50", field) for q, field in (("tau0_speed", "steering_torque"),
+                                                  ("delta0_speed", "steer_deg"))
+             if f"{q}_R50" in wanted]
+    if lines:
+        top = np.where(np.isfinite(p10), p10, 0.0)
+        column = _batch(base, names, values, column=True)
+        speeds = _line_speeds(batch, column, [f for _, f in lines], top)
+        for (name, _), v in zip(lines, speeds, strict=True):
+            out[name] = v
+    return {k: np.asarray(out[k], dtype=float) for k in wanted}
+
+
+def _line_speeds(batch, column, fields, top_deg):
+    """For each field, the speed (km/h) at its first sign change along R_c = 50 m, per sample."""
+    rolls = np.arange(0.0, float(np.max(top_deg, initial=0.0)) + 1e-9, LINE_SCAN_STEP_DEG)
+    n = batch.size
+    st = solve(column, roll_deg=rolls[None, :],
+               radius_m=LINE_RADIUS_M, phi10_deg=np.inf)
+    valid = st["valid"] & (rolls[None, :] <= top_deg[:, None] + 1e-9)
+    results = []
+    for field in fields:
+        z = st[field]
+        pair = valid[:, :-1] & valid[:, 1:] & (np.sign(z[:, :-1]) != np.sign(z[:, 1:]))
+        has = pair.any(axis=1)
+        i = np.argmax(pair, axis=1)
+        who = np.flatnonzero(has)
+        speed = np.full(n, np.nan)
+        if who.size:
+            lo, hi = rolls[i[who]], rolls[i[who] + 1]
+            zlo, zhi = z[who, i[who]], z[who, i[who] + 1]
+            root, ok, v = _illinois(batch.take(who), field, lo, hi, zlo, zhi)
+            speed[who] = np.where(ok, v, np.nan)
+        results.append(speed)
+    return results
+
+
+def _illinois(part, field, lo, hi, zlo, zhi):
+    """Roots in roll of `field` along R_c = 50 m for each sample of `part`, bracketed [lo, hi]
+    with values of opposite sign (regula falsi with the Illinois halving, batched)."""
+    x = lo.copy()
+    side = np.zeros(lo.size, dtype=int)
+    ok = np.ones(lo.size, dtype=bool)
+    speed = np.full(lo.size, np.nan)
+    active = np.ones(lo.size, dtype=bool)
+    for _ in range(LINE_ITERATIONS):
+        with np.errstate(invalid="ignore", divide="ignore"):
+            x = np.where(zhi != zlo, hi - zhi * (hi - lo) / (zhi - zlo), 0.5 * (lo + hi))
+        st = solve(part, roll_deg=x, radius_m=LINE_RADIUS_M, phi10_deg=np.inf)
+        z = st.fields[field]
+        speed = np.where(active, st.fields["speed_kmh"], speed)
+        ok = np.where(active, st.fields["valid"], ok)
+        exact = z == 0
+        left = np.sign(z) == np.sign(zlo)
+        # Illinois: halve the retained end's value when the same end is kept twice
+        keep_hi = left & ~exact
+        zhi = np.where(keep_hi & (side == 1), 0.5 * zhi, zhi)
+        zlo = np.where(~left & ~exact & (side == -1), 0.5 * zlo, zlo)
+        lo, zlo = np.where(keep_hi, x, lo), np.where(keep_hi, z, zlo)
+        hi, zhi = np.where(~left & ~exact, x, hi), np.where(~left & ~exact, z, zhi)
+        side = np.where(keep_hi, 1, np.where(exact, 0, -1))
+        active &= ~exact & (hi - lo > LINE_TOL_DEG)
+        if not active.any():
+            break
+    return x, ok, speed

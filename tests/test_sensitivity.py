@@ -1,0 +1,139 @@
+"""solver.sensitivity: Sobol design and estimates (Ishigami, exact indices), Morris effects,
+chunking, and the batched vehicle outputs against per-vehicle solves."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from solver import sensitivity as sa
+from solver.states import phi10, solve
+from solver.vehicle import load_vehicle
+
+ROOT = Path(__file__).resolve().parents[1]
+A_ISH, B_ISH = 7.0, 0.1
+
+
+def ishigami(x):
+    return (np.sin(x[:, 0]) + A_ISH * np.sin(x[:, 1]) ** 2
+            + B_ISH * x[:, 2] ** 4 * np.sin(x[:, 0]))
+
+
+def ishigami_exact():
+    """Analytic variance decomposition of the Ishigami function on [-pi, pi]^3."""
+    v1 = 0.5 * (1 + B_ISH * np.pi**4 / 5) ** 2
+    v2 = A_ISH**2 / 8
+    v13 = B_ISH**2 * np.pi**8 * (1 / 18 - 1 / 50)
+    total = v1 + v2 + v13
+    return (np.array([v1, v2, 0.0]) / total, np.array([v1 + v13, v2, v13]) / total)
+
+
+def test_ishigami_indices_within_their_intervals_and_close_to_exact():
+    bounds = [[-np.pi, np.pi]] * 3
+    n = 4096
+    rows = sa.design_rows(*sa.sobol_design(bounds, n, seed=7))
+    (res,) = sa.sobol_estimate(ishigami(rows), n, 3, n_resamples=100, seed=1)
+    s1, st = ishigami_exact()
+    assert res["estimated"]
+    np.testing.assert_allclose(res["S1"], s1, atol=0.03)
+    np.testing.assert_allclose(res["ST"], st, atol=0.03)
+    # the exact values lie inside (or within 0.01 of) the bootstrap intervals
+    assert np.all(res["ST_low"] - 0.01 <= st) and np.all(st <= res["ST_high"] + 0.01)
+    assert np.all(res["S1_low"] - 0.01 <= s1) and np.all(s1 <= res["S1_high"] + 0.01)
+
+
+def test_estimate_is_reproducible_and_does_not_touch_the_global_generator():
+    rows = sa.design_rows(*sa.sobol_design([[-np.pi, np.pi]] * 3, 256, seed=3))
+    np.random.seed(123)
+    before = np.random.random()
+    np.random.seed(123)
+    a = sa.sobol_estimate(ishigami(rows), 256, 3, n_resamples=50, seed=5)[0]
+    assert np.random.random() == before
+    b = sa.sobol_estimate(ishigami(rows), 256, 3, n_resamples=50, seed=5)[0]
+    for k in ("S1", "ST", "S1_low", "ST_high"):
+        np.testing.assert_array_equal(a[k], b[k])
+
+
+def test_an_output_with_invalid_rows_is_not_estimated():
+    rows = sa.design_rows(*sa.sobol_design([[0, 1]] * 2, 64, seed=0))
+    f = rows[:, 0] + rows[:, 1]
+    f[5] = np.nan
+    (res,) = sa.sobol_estimate(f, 64, 2)
+    assert res == {"estimated": False, "invalid_rows": 1}
+
+
+def test_chunks_cover_every_row_once_and_change_no_result():
+    total = 1000
+    for chunks in (1, 3, 7):
+        parts = [sa.chunk_slice(total, chunks, i) for i in range(chunks)]
+        assert parts[0][0] == 0 and parts[-1][1] == total
+        assert all(a[1] == b[0] for a, b in zip(parts, parts[1:], strict=False))
+    rows = sa.design_rows(*sa.sobol_design([[-np.pi, np.pi]] * 3, 128, seed=2))
+    whole = ishigami(rows)
+    pieces = np.concatenate([ishigami(rows[slice(*sa.chunk_slice(len(rows), 5, i))])
+                             for i in range(5)])
+    np.testing.assert_array_equal(whole, pieces)
+
+
+def test_convergence_reaches_the_full_estimate():
+    n = 512
+    rows = sa.design_rows(*sa.sobol_design([[-np.pi, np.pi]] * 3, n, seed=4))
+    f = ishigami(rows)
+    conv = sa.convergence(f, n, 3, [64, 128, 512])
+    full = sa.sobol_estimate(f, n, 3, n_resamples=20)[0]
+    np.testing.assert_allclose(conv[512][0]["ST"], full["ST"])
+    assert set(conv) == {64, 128, 512}
+
+
+def test_morris_on_a_linear_function_gives_its_coefficients():
+    coef = np.array([3.0, -1.0, 0.0, 0.5])
+    points, order, signs, delta = sa.morris_design(4, 12, 4, seed=1)
+    assert points.min() >= 0 and points.max() <= 1 + 1e-12
+    # each step moves exactly one factor by delta
+    steps = np.abs(np.diff(points, axis=1))
+    assert np.allclose(np.sort(steps, axis=2)[..., -1], delta)
+    assert np.allclose(np.sort(steps, axis=2)[..., :-1], 0)
+    y = points @ coef
+    eff = sa.morris_effects(points, order, signs, delta, y)
+    np.testing.assert_allclose(eff["mu"][0], coef, atol=1e-12)
+    np.testing.assert_allclose(eff["mu_star"][0], np.abs(coef), atol=1e-12)
+    np.testing.assert_allclose(eff["sigma"][0], 0, atol=1e-12)
+
+
+def test_morris_ranks_ishigami_x3_as_interacting():
+    points, order, signs, delta = sa.morris_design(3, 40, 6, seed=2)
+    y = ishigami(points.reshape(-1, 3) * 2 * np.pi - np.pi).reshape(40, 4)
+    eff = sa.morris_effects(points, order, signs, delta, y)
+    # x3 acts only through its interaction with x1: mean effect ~0, spread large
+    assert abs(eff["mu"][0, 2]) < 0.5 * eff["sigma"][0, 2]
+    assert eff["mu_star"][0, 0] > 0
+
+
+@pytest.fixture(scope="module")
+def grand_king():
+    return load_vehicle(ROOT / "config/vehicles/grand_king.yaml")
+
+
+def test_vehicle_outputs_equal_per_vehicle_solves(grand_king):
+    names = ["p", "m_r", "a_n", "C_lambda_scale_f"]
+    base = np.array([grand_king.params[k] for k in names])
+    values = base * np.random.default_rng(1).uniform(0.8, 1.2, (4, 4))
+    values[3, 1] = -1.0                       # an unphysical sample: NaN everywhere
+    out = sa.vehicle_outputs(grand_king, names, values)
+    assert set(out) == set(sa.OUTPUTS)
+    assert all(np.isnan(v[3]) for v in out.values())
+    for i in range(3):
+        v = grand_king.with_params(**dict(zip(names, values[i], strict=True)))
+        assert out["phi10"][i] == phi10(v)
+        st = solve(v, radius_m=30.0, roll_deg=15.0, phi10_deg=np.inf).record(0)
+        assert st["valid"]
+        assert out["torque_R30_phi15"][i] == pytest.approx(st["steering_torque"], abs=1e-12)
+        assert out["ratio_R30_phi15"][i] == pytest.approx(st["steering_ratio"], abs=1e-12)
+        # the line speed: the torque there vanishes (root in roll) at the reported speed
+        speed = out["tau0_speed_R50"][i]
+        assert np.isfinite(speed)
+        at = solve(v, radius_m=50.0, speed_kmh=speed, phi10_deg=np.inf).record(0)
+        assert abs(at["steering_torque"]) < 1e-4
+        speed = out["delta0_speed_R50"][i]
+        at = solve(v, radius_m=50.0, speed_kmh=speed, phi10_deg=np.inf).record(0)
+        assert abs(at["steer_deg"]) < 1e-5
