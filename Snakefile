@@ -15,6 +15,7 @@ include: "workflow/rules/maps.smk"
 include: "workflow/rules/studies.smk"
 include: "workflow/rules/diagnostics.smk"
 include: "workflow/rules/measurements.smk"
+include: "workflow/rules/sensitivity.smk"
 include: "workflow/rules/report.smk"
 
 
@@ -27,3 +28,4 @@ rule all:
         "results/tables/calibration.csv",
         "reports/report.html",
         MEASUREMENT_TARGETS,
+        SENSITIVITY_TARGETS,

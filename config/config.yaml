@@ -130,3 +130,34 @@ reproduction:
   calibration_phi10_deg: 24.4     # thesis section 4-2
   vehicles: [motorcycle1, grand_king, gtr]   # the machines the thesis publishes phi10 for
   speed_check: {roll_deg: 15, radius_m: 30}
+
+# Issue 9: global sensitivity of the handling outputs to every continuous vehicle and tyre
+# parameter (Sobol' S1/ST with bootstrap intervals, Morris screening, a +-spread tornado).
+# Defaults (parameter list, outputs, spread, seed, ...) live in the schema.
+sensitivity:
+  enabled: true
+  base: grand_king
+  spread: 0.2             # every parameter uniform over nominal x (1 -+ spread)
+  # per-parameter [lower, upper] in the parameter's own unit. The wheel radii keep the crown
+  # radius (rho_f 0.264, rho_r 0.260 m) inside the wheel: -20 % would give rho > r.
+  ranges:
+    r_f: [0.270, 0.3588]  # -9.7 % .. +20 %
+    r_r: [0.265, 0.366]   # -13.1 % .. +20 %
+  sample_size: 1024       # N base samples (a power of two); N (d + 2) vehicles are solved
+  chunks: 4               # jobs the samples are sharded into (changes no result)
+
+# Issue 9: the battery pack's centre of mass swept over a package envelope of the GTR, for the
+# powertrain variants that carry batteries (the pack = the variant's batteries, as one mass).
+placement:
+  enabled: true
+  variants: [ev, hybrid_a, hybrid_b]
+  # The GTR's floor-to-seat box (x forward from the rear contact point, z above the ground, m).
+  # assumption: from just ahead of the rear axle (0.15 m; the swing-arm pivot is ~0.35 m ahead
+  # of it) to the front of the footboard (0.80 m; the GTR's wheelbase is 1.26 m and the
+  # footboard ends ~0.45 m behind the front axle); from the floor pan underside (0.20 m, 10-inch
+  # wheels leave ~0.13 m ground clearance plus the pan) to under the seat (0.65 m).
+  envelope:
+    x: [0.15, 0.80]
+    z: [0.20, 0.65]
+  grid_points: 11         # per axis
+  front_share: [0.40, 0.50]   # objective: maximise phi10 with the static front load in bounds

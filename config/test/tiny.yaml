@@ -60,3 +60,9 @@ options:
   vehicles: [grand_king]
   runs:
     - {geometry: thesis, equations: printed}
+
+# Issue 9 studies: off in the tiny run (tests/test_sensitivity*.py run them on their own).
+sensitivity:
+  enabled: false
+placement:
+  enabled: false

@@ -281,3 +281,89 @@ properties:
         items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90}
         default: [5.0, 10.0, 15.0, 20.0, 25.0]
         description: a non-empty list of roll angles in (0, 90) deg
+  sensitivity:
+    type: object
+    additionalProperties: false
+    description: global sensitivity of the handling outputs (issue 9)
+    properties:
+      enabled: {type: boolean, default: true}
+      base: {$ref: "#/definitions/vehicle_id", default: grand_king}
+      parameters:
+        type: array
+        minItems: 2
+        uniqueItems: true
+        items: {type: string}
+        description: a list of at least two distinct numeric vehicle parameters
+        # every continuous vehicle and tyre parameter whose +-20 % stays physical on its own;
+        # rho_f / rho_r are left out: independently of r_f / r_r they break rho <= r
+        default: [m_f, m_r, I_xf, I_yf, I_zf, I_xr, I_yr, I_zr, I_xzr, I_wf, I_wr, p, a_n,
+                  epsilon_deg, r_f, r_r, b_r, h_r, e_f, l_z, C_lambda_scale_f,
+                  C_lambda_scale_r, C_phi_f, C_phi_r, M1_f, M1_r]
+      spread:
+        type: number
+        exclusiveMinimum: 0
+        exclusiveMaximum: 1
+        default: 0.2
+        description: a relative spread in (0, 1)
+      ranges:
+        type: object
+        default: {}
+        additionalProperties:
+          type: array
+          items: {type: number}
+          minItems: 2
+          maxItems: 2
+          description: "[lower, upper] in the parameter's unit"
+      outputs:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items:
+          enum: [phi10, torque_R30_phi15, ratio_R30_phi15, torque_R100_V80, ratio_R100_V80,
+                 tau0_speed_R50, delta0_speed_R50]
+        default: [phi10, torque_R30_phi15, ratio_R30_phi15, torque_R100_V80, ratio_R100_V80,
+                  tau0_speed_R50, delta0_speed_R50]
+      sample_size: {type: integer, minimum: 8, default: 1024, description: "a power of two >= 8"}
+      chunks: {type: integer, minimum: 1, default: 4, description: an integer >= 1}
+      seed: {type: integer, minimum: 0, default: 2009}
+      confidence: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.95}
+      bootstrap_resamples: {type: integer, minimum: 10, default: 200}
+      phi10_resolution_deg: {$ref: "#/definitions/positive", default: 0.01}
+      morris_trajectories: {type: integer, minimum: 2, default: 20}
+      morris_levels: {type: integer, minimum: 2, default: 4}
+      tornado_spread:
+        type: number
+        exclusiveMinimum: 0
+        exclusiveMaximum: 1
+        default: 0.2
+        description: a relative spread in (0, 1)
+  placement:
+    type: object
+    additionalProperties: false
+    description: battery-pack placement over a package envelope (issue 9)
+    properties:
+      enabled: {type: boolean, default: true}
+      variants:
+        type: array
+        minItems: 1
+        items: {$ref: "#/definitions/name"}
+        default: [ev, hybrid_a, hybrid_b]
+      envelope:
+        type: object
+        additionalProperties: false
+        required: [x, z]
+        properties:
+          x: {type: array, items: {type: number}, minItems: 2, maxItems: 2,
+              description: "[lower, upper] (m)"}
+          z: {type: array, items: {type: number}, minItems: 2, maxItems: 2,
+              description: "[lower, upper] (m)"}
+          y: {type: array, items: {type: number}, minItems: 2, maxItems: 2,
+              description: "[lower, upper] (m)"}
+      grid_points: {type: integer, minimum: 2, default: 11}
+      front_share:
+        type: array
+        items: {type: number, minimum: 0, maximum: 1}
+        minItems: 2
+        maxItems: 2
+        default: [0.40, 0.50]
+        description: "[lower, upper] static front-load share in [0, 1]"

@@ -1,0 +1,112 @@
+# Issue 9: global sensitivity (Sobol' indices over `chunks` jobs, Morris screening, a tornado)
+# and battery placement. The plan (workflow/lib/plan.py) has checked both blocks at parse time;
+# each job gets only the parameters it depends on, so editing the sample size reruns the
+# chunks and the estimate only, and editing the envelope reruns the placement only.
+
+SENSITIVITY = PLAN.sensitivity
+PLACEMENT = PLAN.placement
+SENS_CHUNKS = SENSITIVITY.get("chunks", 0)
+SENS_CODE = ["solver/sensitivity.py"]
+SENSITIVITY_TARGETS = (
+    [
+        "results/sensitivity/indices.csv",
+        "results/sensitivity/convergence.csv",
+        "results/sensitivity/summary.json",
+        "results/sensitivity/morris.csv",
+        "results/sensitivity/tornado.csv",
+    ]
+    if SENSITIVITY
+    else []
+)
+
+
+rule sensitivity_chunk:
+    input:
+        vehicle=SENSITIVITY.get("design", {}).get("vehicle_file", []),
+        solver=SOLVER_SOURCES,
+        code="workflow/scripts/sensitivity_chunk.py",
+    output:
+        table="results/sensitivity/chunks/{chunk}-of-{chunks}.csv",
+    params:
+        design=SENSITIVITY.get("design"),
+        chunks=SENS_CHUNKS,
+    wildcard_constraints:
+        chunk=r"\d+",
+        chunks=r"\d+",
+    conda:
+        ENV
+    log:
+        "results/logs/sensitivity/chunk_{chunk}-of-{chunks}.log",
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=60,
+    script:
+        "../scripts/sensitivity_chunk.py"
+
+
+rule sensitivity_estimate:
+    input:
+        chunks=[
+            f"results/sensitivity/chunks/{i}-of-{SENS_CHUNKS}.csv" for i in range(SENS_CHUNKS)
+        ],
+        code="workflow/scripts/sensitivity_estimate.py",
+    output:
+        indices="results/sensitivity/indices.csv",
+        convergence="results/sensitivity/convergence.csv",
+        summary="results/sensitivity/summary.json",
+    params:
+        design=SENSITIVITY.get("design"),
+        estimate=SENSITIVITY.get("estimate"),
+    conda:
+        ENV
+    log:
+        "results/logs/sensitivity/estimate.log",
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=30,
+    script:
+        "../scripts/sensitivity_estimate.py"
+
+
+rule sensitivity_morris:
+    input:
+        vehicle=SENSITIVITY.get("design", {}).get("vehicle_file", []),
+        solver=SOLVER_SOURCES,
+        code="workflow/scripts/sensitivity_morris.py",
+    output:
+        table="results/sensitivity/morris.csv",
+    params:
+        **SENSITIVITY.get("morris", {}),
+    conda:
+        ENV
+    log:
+        "results/logs/sensitivity/morris.log",
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=30,
+    script:
+        "../scripts/sensitivity_morris.py"
+
+
+rule sensitivity_tornado:
+    input:
+        vehicle=SENSITIVITY.get("design", {}).get("vehicle_file", []),
+        solver=SOLVER_SOURCES,
+        code="workflow/scripts/sensitivity_tornado.py",
+    output:
+        table="results/sensitivity/tornado.csv",
+    params:
+        **SENSITIVITY.get("tornado", {}),
+    conda:
+        ENV
+    log:
+        "results/logs/sensitivity/tornado.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    script:
+        "../scripts/sensitivity_tornado.py"
