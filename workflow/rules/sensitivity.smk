@@ -6,7 +6,11 @@
 SENSITIVITY = PLAN.sensitivity
 PLACEMENT = PLAN.placement
 SENS_CHUNKS = SENSITIVITY.get("chunks", 0)
-SENS_CODE = ["solver/sensitivity.py"]
+# each job's parameters without the vehicle file (an input of the job)
+SENS_PARAMS = {
+    job: {k: v for k, v in SENSITIVITY.get(job, {}).items() if k != "vehicle_file"}
+    for job in ("morris", "tornado")
+}
 SENSITIVITY_TARGETS = (
     [
         "results/sensitivity/indices.csv",
@@ -78,7 +82,7 @@ rule sensitivity_morris:
     output:
         table="results/sensitivity/morris.csv",
     params:
-        **SENSITIVITY.get("morris", {}),
+        **SENS_PARAMS["morris"],
     conda:
         ENV
     log:
@@ -99,7 +103,7 @@ rule sensitivity_tornado:
     output:
         table="results/sensitivity/tornado.csv",
     params:
-        **SENSITIVITY.get("tornado", {}),
+        **SENS_PARAMS["tornado"],
     conda:
         ENV
     log:

@@ -17,8 +17,8 @@ from solver.vehicle import load_vehicle  # noqa: E402
 HEADER = ("output", "parameter", "mu", "mu_star", "sigma")
 
 
-def morris(params):
-    base = load_vehicle(params["vehicle_file"])
+def morris(params, vehicle_file):
+    base = load_vehicle(vehicle_file)
     names, bounds = params["names"], np.asarray(params["bounds"], dtype=float)
     d, r = len(names), params["trajectories"]
     points, order, signs, delta = sa.morris_design(d, r, params["levels"], params["seed"])
@@ -38,7 +38,7 @@ def morris(params):
 
 
 def main(inputs, outputs, params):
-    write_rows(outputs["table"], HEADER, morris(params))
+    write_rows(outputs["table"], HEADER, morris(params, inputs["vehicle"]))
 
 
 if "snakemake" in globals():

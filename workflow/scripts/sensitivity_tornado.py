@@ -17,8 +17,8 @@ HEADER = ("output", "parameter", "nominal_value", "low_value", "high_value", "ou
           "output_low", "output_high", "swing")
 
 
-def tornado(params):
-    base = load_vehicle(params["vehicle_file"])
+def tornado(params, vehicle_file):
+    base = load_vehicle(vehicle_file)
     names = params["names"]
     nominal = np.array([float(base.params[k]) for k in names])
     d = len(names)
@@ -40,7 +40,7 @@ def tornado(params):
 
 
 def main(inputs, outputs, params):
-    write_rows(outputs["table"], HEADER, tornado(params))
+    write_rows(outputs["table"], HEADER, tornado(params, inputs["vehicle"]))
 
 
 if "snakemake" in globals():
