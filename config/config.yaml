@@ -160,4 +160,6 @@ placement:
     x: [0.15, 0.80]
     z: [0.20, 0.65]
   grid_points: 11         # per axis
-  front_share: [0.40, 0.50]   # objective: maximise phi10 with the static front load in bounds
+  # objective: maximise phi10 with the static front-load share within these bounds; the ICE
+  # GTR with rider carries 0.356 on the front, the engine-bay EV 0.335: keep at least that
+  front_share: [0.33, 0.40]

@@ -113,22 +113,33 @@ def test_adding_chunks_changes_no_result(config, tmp_path):
 
 
 SENS_TARGETS = ["results/sensitivity/indices.csv", "results/sensitivity/morris.csv",
-                "results/sensitivity/tornado.csv"]
+                "results/sensitivity/tornado.csv", "results/placement/placement.csv"]
 
 
-@pytest.mark.slow
-def test_editing_the_sample_size_reruns_only_the_sobol_jobs(tmp_path):
-    wd = make_workdir(tmp_path / "wd")
-    config = wd / TINY
-    tiny = yaml.safe_load(config.read_text())
-    tiny["sensitivity"] = dict(SMALL)
-    config.write_text(yaml.safe_dump(tiny, sort_keys=False))
-    proc = snakemake(wd, targets=SENS_TARGETS)
-    assert proc.returncode == 0, proc.stdout + proc.stderr
-    tiny["sensitivity"]["sample_size"] = 16
-    config.write_text(yaml.safe_dump(tiny, sort_keys=False))
+def dry_run_jobs(wd):
     proc = snakemake(wd, "-n", targets=SENS_TARGETS)
     assert proc.returncode == 0, proc.stdout + proc.stderr
     jobs = dict(re.findall(r"^(\w+)\s+(\d+)$", proc.stdout, flags=re.M))
     jobs.pop("total", None)
-    assert jobs == {"sensitivity_chunk": "2", "sensitivity_estimate": "1"}, proc.stdout
+    return jobs
+
+
+@pytest.mark.slow
+def test_editing_sample_size_or_envelope_reruns_only_those_jobs(tmp_path):
+    wd = make_workdir(tmp_path / "wd")
+    config = wd / TINY
+    tiny = yaml.safe_load(config.read_text())
+    tiny["sensitivity"] = dict(SMALL)
+    tiny["placement"] = {"enabled": True, "variants": ["ev"], "grid_points": 2,
+                         "envelope": {"x": [0.2, 0.8], "z": [0.2, 0.6]}}
+    config.write_text(yaml.safe_dump(tiny, sort_keys=False))
+    proc = snakemake(wd, targets=SENS_TARGETS)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert dry_run_jobs(wd) == {}
+    tiny["sensitivity"]["sample_size"] = 16
+    config.write_text(yaml.safe_dump(tiny, sort_keys=False))
+    assert dry_run_jobs(wd) == {"sensitivity_chunk": "2", "sensitivity_estimate": "1"}
+    tiny["sensitivity"]["sample_size"] = 8
+    tiny["placement"]["envelope"]["z"] = [0.25, 0.6]
+    config.write_text(yaml.safe_dump(tiny, sort_keys=False))
+    assert dry_run_jobs(wd) == {"placement_sweep": "1", "placement_figures": "1"}

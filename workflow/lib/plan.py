@@ -400,6 +400,7 @@ class _Builder:
                 "positions": {k: v for k, v in power["positions"].items()},
                 "envelope": {k: [float(a) for a in v] for k, v in env.items()},
                 "grid_points": c["grid_points"], "front_share": [float(low), float(high)],
+                "seed": c["seed"],
                 "maps": {"geometry": self.cfg["maps"]["geometry"],
                          "equations": self.cfg["maps"]["equations"]}}
 

@@ -21,6 +21,19 @@ SENSITIVITY_TARGETS = (
     ]
     if SENSITIVITY
     else []
+) + (
+    [
+        "results/figures/sensitivity/indices.png",
+        "results/figures/sensitivity/convergence.png",
+        "results/figures/sensitivity/tornado.png",
+    ]
+    if SENSITIVITY
+    else []
+) + (
+    ["results/placement/placement.csv"]
+    + [f"results/figures/placement/{v}.png" for v in PLACEMENT.get("variants", {})]
+    if PLACEMENT
+    else []
 )
 
 
@@ -114,3 +127,79 @@ rule sensitivity_tornado:
         runtime=10,
     script:
         "../scripts/sensitivity_tornado.py"
+
+
+rule sensitivity_figures:
+    input:
+        indices="results/sensitivity/indices.csv",
+        convergence="results/sensitivity/convergence.csv",
+        summary="results/sensitivity/summary.json",
+        tornado="results/sensitivity/tornado.csv",
+        code=["matplotlibrc", "workflow/scripts/sensitivity_figures.py"],
+    output:
+        indices="results/figures/sensitivity/indices.png",
+        convergence="results/figures/sensitivity/convergence.png",
+        tornado="results/figures/sensitivity/tornado.png",
+    conda:
+        ENV
+    log:
+        "results/logs/sensitivity/figures.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    script:
+        "../scripts/sensitivity_figures.py"
+
+
+rule placement_sweep:
+    input:
+        vehicle=PLACEMENT.get("vehicle_file", []),
+        solver=SOLVER_SOURCES,
+        code="workflow/scripts/placement_sweep.py",
+    output:
+        grid="results/placement/{pvariant}.csv",
+        summary="results/placement/{pvariant}.json",
+    params:
+        variant="{pvariant}",
+        spec=lambda w: PLACEMENT["variants"][w.pvariant]["spec"],
+        label=lambda w: PLACEMENT["variants"][w.pvariant]["label"],
+        positions=PLACEMENT.get("positions"),
+        envelope=PLACEMENT.get("envelope"),
+        grid_points=PLACEMENT.get("grid_points"),
+        front_share=PLACEMENT.get("front_share"),
+        seed=PLACEMENT.get("seed"),
+    wildcard_constraints:
+        pvariant="|".join(PLACEMENT.get("variants", {})) or "none",
+    conda:
+        ENV
+    log:
+        "results/logs/placement/{pvariant}.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=30,
+    script:
+        "../scripts/placement_sweep.py"
+
+
+rule placement_figures:
+    input:
+        grids=[f"results/placement/{v}.csv" for v in PLACEMENT.get("variants", {})],
+        summaries=[f"results/placement/{v}.json" for v in PLACEMENT.get("variants", {})],
+        code=["matplotlibrc", "workflow/scripts/placement_figures.py"],
+    output:
+        figures=[
+            f"results/figures/placement/{v}.png" for v in PLACEMENT.get("variants", {})
+        ],
+        table="results/placement/placement.csv",
+    conda:
+        ENV
+    log:
+        "results/logs/placement/figures.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    script:
+        "../scripts/placement_figures.py"

@@ -360,10 +360,11 @@ properties:
           y: {type: array, items: {type: number}, minItems: 2, maxItems: 2,
               description: "[lower, upper] (m)"}
       grid_points: {type: integer, minimum: 2, default: 11}
+      seed: {type: integer, minimum: 0, default: 2009}
       front_share:
         type: array
         items: {type: number, minimum: 0, maximum: 1}
         minItems: 2
         maxItems: 2
-        default: [0.40, 0.50]
+        default: [0.33, 0.40]
         description: "[lower, upper] static front-load share in [0, 1]"

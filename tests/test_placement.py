@@ -1,0 +1,78 @@
+"""solver.placement: moving the pack, the front-load share, the batch against single builds,
+and the optimiser against the grid."""
+
+import copy
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from solver import placement as pl
+from solver.states import phi10, solve
+from solver.variants import build_variant
+from solver.vehicle import load_vehicle
+from workflow.lib.plan import build_plan
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture(scope="module")
+def study():
+    with open(ROOT / "config/config.yaml", encoding="utf-8") as handle:
+        config = yaml.safe_load(handle)
+    plan = build_plan(copy.deepcopy(config)).placement
+    return plan, load_vehicle(ROOT / plan["vehicle_file"])
+
+
+def test_moving_the_pack_puts_its_centre_there_and_keeps_its_mass(study):
+    plan, _ = study
+    spec = plan["variants"]["ev"]["spec"]
+    mass, centre = pl.pack_centre(spec)
+    assert mass == 16.0 and centre[0] == pytest.approx(0.30)
+    moved = pl.moved_spec(spec, 0.7, 0.25)
+    mass2, centre2 = pl.pack_centre(moved)
+    assert mass2 == mass and centre2[0] == pytest.approx(0.7) and centre2[2] == \
+        pytest.approx(0.25) and centre2[1] == pytest.approx(centre[1])
+    # the other bodies are untouched
+    assert [b for b in moved["add"] if not pl.is_battery(b)] == \
+        [b for b in spec["add"] if not pl.is_battery(b)]
+
+
+def test_front_share_is_the_static_load_of_the_solver(study):
+    plan, gtr = study
+    v = build_variant(gtr, plan["variants"]["hybrid_a"]["spec"])
+    share = pl.front_share(v, pl.rear_params(v))
+    # upright, straight and slow (huge radius, zero roll), without the rolling-resistance
+    # moments that shift load while rolling: N_f / (N_f + N_r)
+    rolling = v.with_params(f_w_f=0.0, f_w_r=0.0)
+    assert rolling.rear.com == v.rear.com
+    st = solve(rolling, roll_deg=0.0, radius_m=1e6, phi10_deg=np.inf).record(0)
+    assert share == pytest.approx(st["N_f"] / (st["N_f"] + st["N_r"]), rel=1e-10)
+
+
+def test_batched_positions_equal_single_vehicle_solves(study):
+    plan, gtr = study
+    spec = plan["variants"]["ev"]["spec"]
+    points = [[0.2, 0.3], [0.7, 0.6]]
+    out = pl.evaluate(gtr, spec, points, phi10_resolution_deg=0.01)
+    for i, (x, z) in enumerate(points):
+        v = build_variant(gtr, pl.moved_spec(spec, x, z))
+        assert out["phi10"][i] == phi10(v, resolution_deg=0.01)
+        st = solve(v, radius_m=30.0, roll_deg=15.0, phi10_deg=np.inf).record(0)
+        assert out["torque_R30_phi15"][i] == pytest.approx(st["steering_torque"], abs=1e-9)
+
+
+def test_optimum_respects_the_share_bounds_and_beats_the_grid(study):
+    plan, gtr = study
+    spec = plan["variants"]["hybrid_a"]["spec"]
+    env = {"x": [0.15, 0.80], "z": [0.20, 0.65]}
+    bounds = [0.325, 0.335]
+    best = pl.optimise(gtr, spec, env, bounds, seed=0, popsize=5, maxiter=5)
+    assert best["feasible"]
+    assert bounds[0] - 1e-9 <= best["front_share"] <= bounds[1] + 1e-9
+    xs, zs = np.meshgrid(np.linspace(*best["x_interval_m"], 4), np.linspace(0.2, 0.65, 4))
+    grid = pl.evaluate(gtr, spec, np.column_stack([xs.ravel(), zs.ravel()]))
+    assert best["phi10"] >= np.nanmax(grid["phi10"]) - 0.02
+    none = pl.optimise(gtr, spec, env, [0.6, 0.7])
+    assert none == {"feasible": False, "x_m": None, "z_m": None, "evaluations": 0}
