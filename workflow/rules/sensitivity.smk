@@ -187,7 +187,11 @@ rule placement_figures:
     input:
         grids=[f"results/placement/{v}.csv" for v in PLACEMENT.get("variants", {})],
         summaries=[f"results/placement/{v}.json" for v in PLACEMENT.get("variants", {})],
-        code=["matplotlibrc", "workflow/scripts/placement_figures.py"],
+        code=[
+            "matplotlibrc",
+            "workflow/scripts/placement_figures.py",
+            "workflow/scripts/sensitivity_figures.py",
+        ],
     output:
         figures=[
             f"results/figures/placement/{v}.png" for v in PLACEMENT.get("variants", {})

@@ -2,7 +2,6 @@
 marked; and the table of those positions for every variant. Deterministic PNGs."""
 
 import csv
-import io
 import json
 import os
 import sys
@@ -16,8 +15,11 @@ import numpy as np  # noqa: E402
 
 ROOT = Path(os.getcwd()) if "snakemake" in globals() else Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
 if (ROOT / "matplotlibrc").exists():
     matplotlib.rc_file(ROOT / "matplotlibrc")
+
+from sensitivity_figures import save  # noqa: E402 (one deterministic PNG writer)
 
 from solver.io import write_rows  # noqa: E402
 
@@ -26,18 +28,6 @@ PANELS = (("phi10", "φ10 (deg)"), ("torque_R30_phi15", "τ at R 30 m, φ 15° (
 MARKERS = {"engine_bay": "s", "footboard": "^", "trunk": "o"}
 TABLE = ("variant", "position", "x_m", "z_m", "phi10", "torque_R30_phi15", "ratio_R30_phi15",
          "torque_R100_V80", "ratio_R100_V80", "front_share")
-
-
-def save(fig, path):
-    """Deterministic PNG: no metadata (same input, same bytes)."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", metadata={"Software": None})
-    plt.close(fig)
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_bytes(buf.getvalue())
-    tmp.replace(path)
 
 
 def read_grid(path):
