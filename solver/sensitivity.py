@@ -6,7 +6,8 @@ the code the vehicle study uses:
   sequence of 2d dimensions (`scipy.stats.qmc`), stacked into rows that can be evaluated in any
   number of chunks (each row is evaluated on its own, so chunking changes no result);
 - `sobol_estimate`: first-order and total indices with bootstrap confidence intervals
-  (`scipy.stats.sobol_indices` on the precomputed evaluations, Saltelli 2010 / Jansen);
+  (`scipy.stats.sobol_indices` on the precomputed evaluations, Saltelli 2010 / Jansen;
+  `scipy.stats.bootstrap` over the base samples, seeded);
 - `morris_design` / `morris_effects`: Morris elementary effects (mu, mu*, sigma), a screening
   scipy does not offer, written here with numpy (r trajectories on a p-level grid).
 
@@ -16,10 +17,8 @@ with the batched solver (no Python loop over samples).
 
 from __future__ import annotations
 
-from contextlib import contextmanager
-
 import numpy as np
-from scipy.stats import qmc, sobol_indices
+from scipy.stats import bootstrap, qmc, sobol_indices
 
 from .batch import vehicle_batch
 from .states import phi10, solve
@@ -64,20 +63,14 @@ def split_evaluations(f_rows, n, d):
     return f_A, f_B, f_AB
 
 
-@contextmanager
-def _seeded_global_rng(seed):
-    """scipy's SobolResult.bootstrap draws from numpy's global generator (it takes no seed):
-    seed it for reproducible intervals and put the caller's state back afterwards."""
-    state = np.random.get_state()
-    np.random.seed(seed)
-    try:
-        yield
-    finally:
-        np.random.set_state(state)
+def _indices(fa, fb, fab):
+    """S1 and ST stacked (2, d) for the evaluations of one output."""
+    res = sobol_indices(func={"f_A": fa, "f_B": fb, "f_AB": fab}, n=fa.shape[1])
+    return np.stack([np.ravel(res.first_order), np.ravel(res.total_order)])
 
 
 def sobol_estimate(f_rows, n, d, *, confidence=0.95, n_resamples=200, seed=0):
-    """First-order and total indices with bootstrap (BCa) intervals, per output column.
+    """First-order and total indices with percentile bootstrap intervals, per output column.
 
     Returns a list (one per output) of dicts with arrays S1, ST, S1_low, S1_high, ST_low,
     ST_high (length d), or, for an output with a non-finite evaluation (an invalid state),
@@ -92,16 +85,19 @@ def sobol_estimate(f_rows, n, d, *, confidence=0.95, n_resamples=200, seed=0):
         if bad or np.var(np.concatenate([fa, fb], axis=1)) == 0:
             out.append({"estimated": False, "invalid_rows": bad})
             continue
-        res = sobol_indices(func={"f_A": fa, "f_B": fb, "f_AB": fab}, n=n)
-        with _seeded_global_rng(seed):
-            boot = res.bootstrap(confidence_level=confidence, n_resamples=n_resamples)
+        point = _indices(fa, fb, fab)
+        # resample the base samples (columns of A, B and AB together); percentile intervals:
+        # SobolResult.bootstrap's BCa needs a jackknife of n estimates, O(n^2 d), and draws from
+        # an unseeded generator
+        boot = bootstrap((np.arange(n),),
+                         lambda idx, fa=fa, fb=fb, fab=fab: _indices(fa[:, idx], fb[:, idx],
+                                                                     fab[..., idx]),
+                         vectorized=False, method="percentile", n_resamples=n_resamples,
+                         confidence_level=confidence, rng=np.random.default_rng(seed))
+        low, high = boot.confidence_interval
         out.append({
-            "estimated": True, "invalid_rows": 0,
-            "S1": np.ravel(res.first_order), "ST": np.ravel(res.total_order),
-            "S1_low": np.ravel(boot.first_order.confidence_interval.low),
-            "S1_high": np.ravel(boot.first_order.confidence_interval.high),
-            "ST_low": np.ravel(boot.total_order.confidence_interval.low),
-            "ST_high": np.ravel(boot.total_order.confidence_interval.high),
+            "estimated": True, "invalid_rows": 0, "S1": point[0], "ST": point[1],
+            "S1_low": low[0], "S1_high": high[0], "ST_low": low[1], "ST_high": high[1],
         })
     return out
 

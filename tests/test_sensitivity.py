@@ -42,7 +42,7 @@ def test_ishigami_indices_within_their_intervals_and_close_to_exact():
     assert np.all(res["S1_low"] - 0.01 <= s1) and np.all(s1 <= res["S1_high"] + 0.01)
 
 
-def test_estimate_is_reproducible_and_does_not_touch_the_global_generator():
+def test_estimate_is_reproducible_and_leaves_the_global_generator_alone():
     rows = sa.design_rows(*sa.sobol_design([[-np.pi, np.pi]] * 3, 256, seed=3))
     np.random.seed(123)
     before = np.random.random()
