@@ -45,7 +45,7 @@ def test_plan_follows_the_configured_default(cfg_file, geometry, equations):
     manifest = _manifest(geometry, equations)
     for m in manifest:
         if m["spec"].pop("approximate", False):
-            m["approximate"] = True
+            m["approximations"] = ["rear_inertia_scaled"]   # solver Vehicle.approximations
     p = plan.make_plan(manifest, validated_config(cfg_file, geometry=geometry,
                                                   equations=equations))
     assert p["default"] == {"geometry": geometry, "equations": equations}

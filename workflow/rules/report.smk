@@ -36,6 +36,9 @@ REPORT_TABLES = {
         if REPRODUCTION_ACTIVE
         else {}
     ),
+    # issue 15: N0 under each printed calibration target, Q off the axis (diagnostics.smk)
+    "calibration": "results/tables/calibration.csv",
+    "q_placement": "results/tables/q_placement.csv",
 }
 REPORT_EXTRA = ["results/tables/reproduction.meta.json"] if REPRODUCTION_ACTIVE else []
 

@@ -315,7 +315,8 @@ class Context:
         meta_path = self.results / "tables" / "reproduction.meta.json"
         meta = rd.read_json(meta_path) if meta_path.exists() else {}
         limits = self.table("limits")
-        return {"rows": rows, "counts": counts, "n_flag": sum(r["flag"] for r in rows),
+        return {"calibration": self.calibration(), "q_placement": self.q_placement(),
+                "rows": rows, "counts": counts, "n_flag": sum(r["flag"] for r in rows),
                 "tolerance": TOLERANCE, "explanations": list(groups.values()),
                 "repro": repro, "repro_n0": rd.num(meta.get("N0_thesis_program_N")),
                 "repro_check": (meta.get("calibration") or {}).get("speed_check") or {},
@@ -324,6 +325,51 @@ class Context:
                 "parity_img": self.study_figure("validation_parity"),
                 "matrix_img": self.study_figure("validation_matrix"),
                 "limits": limits, "limit_cols": list(limits[0].keys()) if limits else []}
+
+    def calibration(self) -> dict | None:
+        """results/tables/calibration.csv: N0 under each printed calibration target and the
+        phi10 of every published variant under it (issue 15 item 2)."""
+        rows = self.table("calibration")
+        if not rows:
+            return None
+        targets = []
+        for r in rows:
+            t = (r["target_case"], r["target_source"], rd.num(r["target_phi10_deg"]),
+                 rd.num(r["N0_N"]))
+            if t not in targets:
+                targets.append(t)
+        variants: dict[str, dict] = {}
+        for r in rows:
+            v = variants.setdefault(r["variant"], {
+                "variant": r["variant"], "label": self.label(r["variant"]),
+                "thesis": rd.num(r["thesis_phi10_deg"]), "source": r["thesis_source"],
+                "thesis_alt": rd.num(r["thesis_phi10_alt_deg"]),
+                "alt_source": r["thesis_alt_source"], "phi10": []})
+            v["phi10"].append(rd.num(r["phi10_deg"]))
+        shifts = [rd.num(r["phi10_shift_deg"]) for r in rows
+                  if len(targets) > 1 and r["target_case"] == targets[1][0]
+                  and rd.num(r["phi10_shift_deg"]) is not None]
+        return {"targets": [{"case": c, "source": s, "phi10": p, "N0": n}
+                            for c, s, p, n in targets],
+                "variants": list(variants.values()),
+                "shift": [min(shifts), max(shifts)] if shifts else None}
+
+    def q_placement(self) -> list[dict]:
+        """results/tables/q_placement.csv: the GTR / Venox steering torque with Q on the axis
+        and at the tabled b_q (issue 15 item 3)."""
+        out = []
+        for r in self.table("q_placement"):
+            corner = next((c["text"] for c in self.plan["reference_corners"]
+                           if c["key"] == r["corner"]), r["corner"])
+            out.append({"vehicle": r["vehicle"], "label": self.label(r["vehicle"]),
+                        "offset_mm": rd.num(r["q_axis_offset_mm"]), "corner": corner,
+                        "valid": r.get("valid") == "True",
+                        **{k: rd.num(r.get(k)) for k in (
+                            "tau_default_q_axis_Nm", "tau_default_q_tabled_Nm",
+                            "tau_program_q_axis_Nm", "tau_program_q_tabled_Nm",
+                            "q_effect_default_Nm", "q_effect_program_Nm", "gap_Nm",
+                            "q_share_of_gap")}})
+        return out
 
     def model(self) -> dict:
         from solver.metrics import DEFINITIONS

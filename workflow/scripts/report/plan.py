@@ -34,7 +34,7 @@ def bank(v: dict) -> float:
 def approximate(v: dict) -> bool:
     """A variant the solver could only approximate (e.g. an empty vehicle whose rider
     removal needed the rear inertia scaled by mass): marked wherever it appears."""
-    return bool(v.get("approximate"))
+    return bool(v.get("approximations"))   # the solver's Vehicle.approximations
 
 
 def make_plan(manifest: list[dict], config: dict) -> dict:

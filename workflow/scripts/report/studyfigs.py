@@ -221,10 +221,10 @@ def posture_speed(results, plan, spec, tables):
     published = {r["variant"]: rd.num(r["thesis"]) for r in tables["validation"]
                  if r["study"] == "posture" and r["quantity"] == "speed"}
     thesis = [published.get(r["variant"]) for r in rows]
-    check = plan.get("posture_check") or {}
+    check = plan["posture_check"]   # the validated config's (schema default filled in)
     return figures.bars_figure(
         labels, vals, "Speed V (km/h)",
-        f"Speed at R = {check.get('radius_m', 30):g} m, φ = {check.get('roll_deg', 15):g}° "
+        f"Speed at R = {check['radius_m']:g} m, φ = {check['roll_deg']:g}° "
         "by rider posture", ref=thesis if any(v is not None for v in thesis) else None,
         label="this model", ref_label="thesis (Fig 5-15)")
 
