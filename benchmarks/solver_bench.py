@@ -35,16 +35,19 @@ sys.path.insert(0, os.environ.get("PYTHONPATH", "").split(os.pathsep)[0] or str(
 from solver import load_vehicle, phi10, solve  # noqa: E402
 from solver.solve import TOLERANCE, Options  # noqa: E402
 
-# commit 3d2f3f0, measured with this script (best of 5, states/s or seconds)
+# commit 3d2f3f0, measured with this script on 13 Dec 2026 (15:37-15:43 UTC, the quietest of
+# three runs; best of 5 each; states/s or seconds). Its default geometry was `thesis`, so its
+# `state` figure is the thesis geometry's.
 BASE = {
-    "solve_labels_thesis": 23_900,
-    "solve_labels_exact": 11_500,
-    "solve_given_phi10_thesis": 60_000,
-    "solve_given_phi10_exact": 21_000,
-    "phi10_thesis_s": 0.125,
-    "phi10_exact_s": 0.150,
-    "state_cli_s": 0.37,
+    "solve_labels_thesis": 27_800,
+    "solve_labels_exact": 15_800,
+    "solve_given_phi10_thesis": 73_200,
+    "solve_given_phi10_exact": 33_400,
+    "phi10_thesis_s": 0.086,
+    "phi10_exact_s": 0.121,
+    "state_cli_s": 0.249,
 }
+BATCH_SAMPLES, BATCH_ROLLS = 4096, 20
 
 
 def grid():
@@ -78,7 +81,31 @@ def measure():
         out[f"converged_{geometry}"] = int(converged.sum())
         out[f"phi10_{geometry}_s"] = best_of(lambda g=geometry: phi10(vehicle, geometry=g))[0]
     out["state_cli_s"] = best_of(_state_cli)[0]
+    try:
+        out.update(batch_figures(vehicle))
+    except ImportError:          # a base checkout has no batches
+        pass
     return out
+
+
+def batch_figures(vehicle):
+    """4,096 samples x 20 rolls in one call (issue 9): 12 parameters varied by +-20 %."""
+    from solver.batch import vehicle_batch
+
+    rng = np.random.default_rng(0)
+    keys = ("m_f", "m_r", "p", "epsilon_deg", "a_n", "r_f", "r_r", "b_r", "h_r", "I_xr",
+            "N0_f", "N0_r")
+    arrays = {k: vehicle[k] * rng.uniform(0.8, 1.2, (BATCH_SAMPLES, 1)) for k in keys}
+    batch = vehicle_batch(vehicle, **arrays)
+    rolls = np.linspace(1.0, 20.0, BATCH_ROLLS)
+    start = time.perf_counter()
+    states = solve(batch, roll_deg=rolls, radius_m=30.0, phi10_deg=np.inf)
+    t_solve = time.perf_counter() - start
+    start = time.perf_counter()
+    phi10(batch)
+    t_phi10 = time.perf_counter() - start
+    return {"batch_solve": states.fields["valid"].size / t_solve,
+            "batch_phi10_s": t_phi10, "batch_physical": int(batch.physical.sum())}
 
 
 def _state_cli():
@@ -125,10 +152,10 @@ def main():
     if "--base" in sys.argv:
         tree = Path(sys.argv[sys.argv.index("--base") + 1]).resolve()
         runs = [(_measure_in(tree), _measure_in(ROOT)) for _ in range(2)]
-        live = {k: max(r[0][k] for r in runs) if k.startswith("solve")
-                else min(r[0][k] for r in runs) for k in runs[0][0]}
-        figures = {k: max(r[1][k] for r in runs) if k.startswith("solve")
-                   else min(r[1][k] for r in runs) for k in runs[0][1]}
+        def best(k, values):      # the fastest run: highest rate, lowest time
+            return min(values) if k.endswith("_s") else max(values)
+        live = {k: best(k, [r[0][k] for r in runs]) for k in runs[0][0]}
+        figures = {k: best(k, [r[1][k] for r in runs]) for k in runs[0][1]}
     else:
         figures = measure()
     default = Options().geometry
@@ -159,6 +186,12 @@ def main():
     for geometry in ("thesis", "exact"):
         print(f"{geometry}: {figures[f'converged_{geometry}']} converged, max residual "
               f"{figures[f'residual_{geometry}']:.2e}")
+    if "batch_solve" in figures:
+        print(f"batch of {BATCH_SAMPLES:,} vehicles x {BATCH_ROLLS} rolls in one solve() "
+              f"({figures['batch_physical']:,} physical samples): "
+              f"{figures['batch_solve']:,.0f} states/s; phi10 of every sample in "
+              f"{figures['batch_phi10_s']:.2f} s (no base figure: the base solves one vehicle "
+              "a call)")
     print("targets: public solve() >= 200,000 states/s; state CLI <= 0.35 s")
     if "--loop" in sys.argv:
         print(f"scipy.optimize.root one by one: {one_by_one():,.0f} states/s")

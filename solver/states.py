@@ -83,8 +83,15 @@ def solve(vehicle, *, roll_deg=None, radius_m=None, steer_deg=None, speed_kmh=No
                   rear_d0_typo=rear_d0_typo)
 
 
-def _solve(vehicle, *, roll_deg, radius_m, steer_deg, speed_kmh, bank_deg, geometry, equations,
-           tyres, tol, phi10_deg, rear_d0_typo, max_iter=MAX_ITERATIONS):
+def _solve(vehicle, **kwargs):
+    # states that leave the model (no peak force left, a singular balance) turn into NaN or
+    # infinity on the way and are marked invalid at the end: the warnings would only be noise
+    with np.errstate(all="ignore"):
+        return _solve_quietly(vehicle, **kwargs)
+
+
+def _solve_quietly(vehicle, *, roll_deg, radius_m, steer_deg, speed_kmh, bank_deg, geometry,
+                   equations, tyres, tol, phi10_deg, rear_d0_typo, max_iter=MAX_ITERATIONS):
     options = Options(np.radians(bank_deg), geometry, equations, tyres, rear_d0_typo)
     batch = as_batch(vehicle)
     inputs = dict(roll_deg=roll_deg, radius_m=radius_m, steer_deg=steer_deg,
@@ -230,6 +237,13 @@ def _last_valid_roll(validity, scan, resolution_deg, max_roll_deg):
 def _last_valid_rolls(validity, count, scan, resolution_deg, max_roll_deg):
     """The search for `count` samples at once; `validity(samples, rolls, max_iter)` solves
     (sample, roll) pairs given as two flat arrays."""
+    # one vehicle: the 0.5 deg scan and all 511 candidates of its bracket (two solves); a batch:
+    # the scan every 2 deg and 3 bits a pass (11 halvings to the same 0.5 / 512 deg lattice,
+    # 5 solves of about 31 + 24 rows a sample instead of 632)
+    coarse, bits = (1, int(np.log2(PHI10_CANDIDATES))) if count == 1 else (4, 3)
+    if (scan.size - 1) % coarse:        # the coarse scan must end where the fine one does
+        coarse = 1
+    scan = scan[::coarse]
     k = scan.size
     samples = np.repeat(np.arange(count), k)
     valid, undecided = validity(samples, np.tile(scan, count), PHI10_SCAN_ITERATIONS)
@@ -255,7 +269,8 @@ def _last_valid_rolls(validity, count, scan, resolution_deg, max_roll_deg):
     halvings = 0                        # the bisection grid: (hi - lo) / 2^halvings
     while PHI10_SCAN_STEP_DEG / 2.0**halvings > resolution_deg:
         halvings += 1
-    per_pass = int(np.log2(PHI10_CANDIDATES))
+    halvings += int(np.log2(coarse))
+    per_pass = bits
     while halvings > 0 and open_.size:
         step = min(halvings, per_pass)
         halvings -= step
