@@ -94,6 +94,8 @@ def _centripetal(tb, r):
 
 def _omega_cross(tb, a):
     """w x a for w = (0, tb, 1)."""
+    if tb == 0.0:
+        return (-a[1], a[0], 0.0)
     return (tb * a[2] - a[1], a[0], -tb * a[0])
 
 
@@ -103,7 +105,7 @@ def body_momentum(axes, J, tb):
     w = [col[2] if tb == 0.0 else col[1] * tb + col[2] for col in axes]     # R^T w
     jxx, jyy, jzz, jxy, jxz, jyz = J
     jw = [jxx * w[0] + jxz * w[2], jyy * w[1], jxz * w[0] + jzz * w[2]]
-    if np.any(jxy) or np.any(jyz):
+    if not (isinstance(jxy, float) and jxy == 0.0 and isinstance(jyz, float) and jyz == 0.0):
         jw[0] = jw[0] + jxy * w[1]
         jw[1] = jw[1] + jxy * w[0] + jyz * w[2]
         jw[2] = jw[2] + jyz * w[1]

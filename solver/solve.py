@@ -155,17 +155,20 @@ def _take(mapping, rows):
 def _solve_small(J, r):
     """Solve J dx = r for stacked m x m systems; singular or non-finite J gives dx = -r."""
     m = J.shape[-1]
-    if m == 3:
-        a, b, c = J[:, :, 0], J[:, :, 1], J[:, :, 2]
-        bxc = np.stack([b[:, 1] * c[:, 2] - b[:, 2] * c[:, 1], b[:, 2] * c[:, 0]
-                        - b[:, 0] * c[:, 2], b[:, 0] * c[:, 1] - b[:, 1] * c[:, 0]], axis=-1)
-        det = np.einsum("ij,ij->i", a, bxc)
+    if m == 3:          # Cramer's rule written out: far cheaper than LAPACK per 3 x 3 system
+        (a0, b0, c0), (a1, b1, c1), (a2, b2, c2) = (
+            (J[:, i, 0], J[:, i, 1], J[:, i, 2]) for i in range(3))
+        r0, r1, r2 = r[:, 0], r[:, 1], r[:, 2]
+        m0, m1, m2 = b1 * c2 - b2 * c1, b2 * c0 - b0 * c2, b0 * c1 - b1 * c0   # rows of adj
+        det = a0 * m0 + a1 * m1 + a2 * m2
         ok = np.isfinite(det) & (np.abs(det) >= 1e-300)
         with np.errstate(divide="ignore", invalid="ignore"):
-            rxc = np.cross(r, c)
-            bxr = np.cross(b, r)
-            dx = np.stack([np.einsum("ij,ij->i", r, bxc), np.einsum("ij,ij->i", a, rxc),
-                           np.einsum("ij,ij->i", a, bxr)], axis=-1) / det[:, None]
+            dx = np.empty_like(r)
+            dx[:, 0] = (r0 * m0 + r1 * m1 + r2 * m2) / det
+            dx[:, 1] = (a0 * (r1 * c2 - r2 * c1) + a1 * (r2 * c0 - r0 * c2)
+                        + a2 * (r0 * c1 - r1 * c0)) / det
+            dx[:, 2] = (a0 * (b1 * r2 - b2 * r1) + a1 * (b2 * r0 - b0 * r2)
+                        + a2 * (b0 * r1 - b1 * r0)) / det
     else:
         det = np.linalg.det(np.where(np.isfinite(J), J, 0.0))
         ok = np.isfinite(J).all(axis=(1, 2)) & (np.abs(det) >= 1e-300)
@@ -180,6 +183,7 @@ def _solve_small(J, r):
 def _newton(problem, x0, tol, max_iter):
     """Vectorised damped quasi-Newton (Broyden updates of a forward-difference Jacobian).
 
+    `max_iter` is a number or one limit per row.
     Returns x, converged flags and iteration counts. A row whose line search fails with an
     updated Jacobian gets a fresh finite-difference one; failing with a fresh one, it stops
     unconverged (reported as no solution). Rows leave the working set once converged or
@@ -199,11 +203,14 @@ def _newton(problem, x0, tol, max_iter):
     fresh = np.zeros(n, bool)          # needs a new finite-difference Jacobian
     was_fresh = np.ones(n, bool)       # the Jacobian of this iteration is a fresh one
     alive = np.ones(n, bool)
-    for _ in range(max_iter):
+    caps = None if np.ndim(max_iter) == 0 else np.asarray(max_iter)   # per-row limits
+    for _ in range(int(np.max(max_iter))):
         finite = np.isfinite(norm)
         done = finite & (norm <= tol)
         converged[rows[done & alive]] = True
         alive &= finite & ~done
+        if caps is not None:
+            alive &= iterations[rows] < caps[rows]
         if not alive.any():
             break
         if alive.sum() < 0.75 * alive.size:         # shrink the working set

@@ -97,15 +97,39 @@ def _solve_quietly(vehicle, *, roll_deg, radius_m, steer_deg, speed_kmh, bank_de
     inputs = dict(roll_deg=roll_deg, radius_m=radius_m, steer_deg=steer_deg,
                   speed_kmh=speed_kmh)
     constants = batch.constants
+    # the phi10 scan the region labels need rides along with the states of a single vehicle
+    ride = (phi10_deg is None and batch.shape == () and roll_deg is not None
+            and radius_m is not None)
+    if ride:
+        shape = np.broadcast_shapes(np.shape(roll_deg), np.shape(radius_m))
+        n = int(np.prod(shape))
+        scan = _phi10_scan()
+        inputs["roll_deg"] = np.concatenate([
+            np.broadcast_to(np.asarray(roll_deg, dtype=float), shape).ravel(), scan])
+        inputs["radius_m"] = np.concatenate([
+            np.broadcast_to(np.asarray(radius_m, dtype=float), shape).ravel(),
+            np.full(scan.size, PHI10_RADIUS_M)])
+        max_iter = np.concatenate([np.full(n, max_iter), np.full(scan.size,
+                                                                 PHI10_SCAN_ITERATIONS)])
     if batch.shape != ():
         shape = np.broadcast_shapes(batch.shape, *(np.shape(v) for v in inputs.values()
                                                    if v is not None))
         inputs = {k: None if v is None else np.broadcast_to(np.asarray(v, dtype=float), shape)
                   for k, v in inputs.items()}
         constants = batch.flat_constants(shape)
-    shape, st, problem = solve_states(batch.base, **inputs, options=options, tol=tol,
-                                      max_iter=max_iter, constants=constants)
+    solved_shape, st, problem = solve_states(batch.base, **inputs, options=options, tol=tol,
+                                             max_iter=max_iter, constants=constants)
     fields, points = _report(st, problem, options, tol)
+    if ride:
+        rest = {k: v[n:] for k, v in fields.items()}
+        fields = {k: v[:n] for k, v in fields.items()}
+        points = {k: v[:n] for k, v in points.items()}
+        first_scan = (rest["valid"], ~rest["converged"] & (rest["iterations"] >= max_iter[n:]))
+        phi10_deg = _phi10(batch, dict(bank_deg=bank_deg, geometry=geometry,
+                                       equations=equations, tyres=tyres, tol=tol,
+                                       rear_d0_typo=rear_d0_typo), first_scan=first_scan)
+    else:
+        shape = solved_shape
     if batch.shape != ():
         unphysical = batch.flat_reasons(shape) != ""
         fields["invalid_reason"][unphysical] = UNPHYSICAL
@@ -209,10 +233,23 @@ def phi10(vehicle, *, radius_m=10.0, bank_deg=0.0, geometry=Options.geometry,
     when a row the answer depends on was still iterating (the rows cut are rolls far past the
     limit, which converge slowly).
     """
-    batch = as_batch(vehicle)
-    kwargs = dict(bank_deg=bank_deg, geometry=geometry, equations=equations, tyres=tyres,
-                  tol=tol, phi10_deg=np.inf, rear_d0_typo=rear_d0_typo, steer_deg=None,
-                  speed_kmh=None)
+    return _phi10(as_batch(vehicle), dict(bank_deg=bank_deg, geometry=geometry,
+                                          equations=equations, tyres=tyres, tol=tol,
+                                          rear_d0_typo=rear_d0_typo),
+                  radius_m=radius_m, max_roll_deg=max_roll_deg, resolution_deg=resolution_deg)
+
+
+PHI10_RADIUS_M = 10.0
+
+
+def _phi10_scan(max_roll_deg=60.0):
+    return np.arange(0.0, max_roll_deg + 1e-9, PHI10_SCAN_STEP_DEG)
+
+
+def _phi10(batch, options, radius_m=PHI10_RADIUS_M, max_roll_deg=60.0, resolution_deg=1e-3,
+           first_scan=None):
+    """phi10 of a batch; `first_scan` = (valid, undecided) of the scan if already solved."""
+    kwargs = dict(options, phi10_deg=np.inf, steer_deg=None, speed_kmh=None)
 
     def validity(samples, rolls, max_iter=MAX_ITERATIONS):
         """Validity of (sample, roll) pairs, and which were still iterating at max_iter."""
@@ -220,8 +257,8 @@ def phi10(vehicle, *, radius_m=10.0, bank_deg=0.0, geometry=Options.geometry,
         f = _solve(part, roll_deg=rolls, radius_m=radius_m, max_iter=max_iter, **kwargs).fields
         return f["valid"], ~f["converged"] & (f["iterations"] >= max_iter)
 
-    scan = np.arange(0.0, max_roll_deg + 1e-9, PHI10_SCAN_STEP_DEG)
-    found = _last_valid_rolls(validity, max(batch.size, 1), scan, resolution_deg, max_roll_deg)
+    found = _last_valid_rolls(validity, max(batch.size, 1), _phi10_scan(max_roll_deg),
+                              resolution_deg, max_roll_deg, first_scan)
     if batch.shape == ():
         return float(found[0])
     return np.where(batch.physical.ravel(), found, np.nan).reshape(batch.shape)
@@ -234,9 +271,10 @@ def _last_valid_roll(validity, scan, resolution_deg, max_roll_deg):
     return float(_last_valid_rolls(rows, 1, scan, resolution_deg, max_roll_deg)[0])
 
 
-def _last_valid_rolls(validity, count, scan, resolution_deg, max_roll_deg):
+def _last_valid_rolls(validity, count, scan, resolution_deg, max_roll_deg, first_scan=None):
     """The search for `count` samples at once; `validity(samples, rolls, max_iter)` solves
-    (sample, roll) pairs given as two flat arrays."""
+    (sample, roll) pairs given as two flat arrays; `first_scan` is the scan's result when it
+    was solved already (one vehicle)."""
     # one vehicle: the 0.5 deg scan and all 511 candidates of its bracket (two solves); a batch:
     # the scan every 2 deg and 3 bits a pass (11 halvings to the same 0.5 / 512 deg lattice,
     # 5 solves of about 31 + 24 rows a sample instead of 632)
@@ -246,7 +284,8 @@ def _last_valid_rolls(validity, count, scan, resolution_deg, max_roll_deg):
     scan = scan[::coarse]
     k = scan.size
     samples = np.repeat(np.arange(count), k)
-    valid, undecided = validity(samples, np.tile(scan, count), PHI10_SCAN_ITERATIONS)
+    valid, undecided = first_scan if first_scan is not None else validity(
+        samples, np.tile(scan, count), PHI10_SCAN_ITERATIONS)
     valid, undecided = valid.reshape(count, k), undecided.reshape(count, k)
     index = np.arange(k)
     any_good = valid.any(axis=1)

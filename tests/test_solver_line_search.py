@@ -70,3 +70,23 @@ def test_phi10_equals_the_bisection_of_one_state_solves(vid):
 
     scan = np.arange(0.0, 60.0 + 1e-9, 0.5)
     assert phi10(vehicle) == bisection(validity, scan, 1e-3, 60.0)
+
+
+def test_a_labelled_map_takes_two_solves_in_all(monkeypatch):
+    """The phi10 scan rides along with the map's own states; the refinement is the second."""
+    calls = []
+    solve_states = states.solve_states
+
+    def counting(*args, **kwargs):
+        calls.append(np.size(kwargs["roll_deg"]))
+        return solve_states(*args, **kwargs)
+
+    monkeypatch.setattr(states, "solve_states", counting)
+    vehicle = load_vehicle("gtr")
+    rolls, radii = np.meshgrid(np.arange(0.0, 30.01, 5.0), [10.0, 50.0], indexing="ij")
+    labelled = states.solve(vehicle, roll_deg=rolls, radius_m=radii)
+    assert calls == [rolls.size + 121, 511]
+    monkeypatch.undo()
+    given = states.solve(vehicle, roll_deg=rolls, radius_m=radii, phi10_deg=phi10(vehicle))
+    assert (labelled["region"] == given["region"]).all()
+    np.testing.assert_array_equal(labelled["speed_kmh"], given["speed_kmh"])
