@@ -1,5 +1,5 @@
 """Fuzz benchmark (not a test): the property-based tests of tests/test_solver_fuzz.py in their
-`bench` profile (10,000 random physical vehicles and inputs, 1,000 random batches with
+`bench` profile (10,000 random physical vehicles and inputs, 300 random batches with
 unphysical samples), printing how many examples ran, how long they took and any failure.
 
     .venv/bin/python benchmarks/solver_fuzz.py [--profile ci|bench]

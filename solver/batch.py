@@ -86,12 +86,6 @@ class VehicleBatch:
     def physical(self):
         return self.reasons == ""
 
-    def sample(self, i):
-        """Sample i (flat index) as a plain Vehicle (for checks and per-sample solves)."""
-        values = {k: float(np.broadcast_to(a, self.shape).ravel()[i])
-                  for k, a in self.arrays.items()}
-        return self.base.with_params(**values)
-
     def flat_constants(self, shape):
         """The constants with every array broadcast to the state shape and flattened."""
         return _map_arrays(self.constants, lambda a: np.broadcast_to(a, shape).ravel())

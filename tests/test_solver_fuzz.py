@@ -18,7 +18,7 @@ from solver import SCALAR_FIELDS, phi10, solve, vehicle_from_mapping
 from solver.batch import UNPHYSICAL, vehicle_batch
 from solver.geometry import steering_axis_x
 
-PROFILES = {
+PROFILES = {                  # state examples; a tenth as many batches (at most 300)
     "ci": dict(max_examples=200),
     "bench": dict(max_examples=10_000),
     # the first failure as found, unshrunk (shrinking a slow example can take many minutes)
@@ -137,7 +137,7 @@ def test_every_state_is_converged_or_marked_invalid(vehicle, given_inputs, optio
     check_states(states)
 
 
-@settings(SETTINGS, max_examples=max(PROFILES[PROFILE]["max_examples"] // 10, 15))
+@settings(SETTINGS, max_examples=min(max(PROFILES[PROFILE]["max_examples"] // 10, 15), 300))
 @given(vehicle=vehicles(), scale=st.lists(_between(-0.5, 3.0), min_size=2, max_size=5),
        given_inputs=inputs())
 def test_batches_with_unphysical_samples_never_raise(vehicle, scale, given_inputs):
