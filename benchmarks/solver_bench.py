@@ -1,7 +1,7 @@
 """Solver benchmark (not a test): each figure beside the recorded base figure and the ratio.
 
 Figures (issue 10), on the Grand King 61 x 60 map at tolerance 1e-9, one process, one BLAS
-thread, best of 5 unless said:
+thread, best of 7 in CPU time of the process (see BASE) unless said:
 - the public call `solve(vehicle, roll_deg=..., radius_m=...)`, region labels (so phi10)
   included, in states/s, for each geometry;
 - the same with phi10 given (the vectorised solve alone);
@@ -22,6 +22,7 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import json  # noqa: E402
+import resource  # noqa: E402
 import subprocess  # noqa: E402
 import sys  # noqa: E402
 import time  # noqa: E402
@@ -35,17 +36,20 @@ sys.path.insert(0, os.environ.get("PYTHONPATH", "").split(os.pathsep)[0] or str(
 from solver import load_vehicle, phi10, solve  # noqa: E402
 from solver.solve import TOLERANCE, Options  # noqa: E402
 
-# commit 3d2f3f0, measured with this script on 13 Dec 2026 (15:37-15:43 UTC, the quietest of
-# three runs; best of 5 each; states/s or seconds). Its default geometry was `thesis`, so its
-# `state` figure is the thesis geometry's.
+# commit 3d2f3f0, measured with this script's functions on 13 Dec 2026, 17:02 UTC (best of
+# 7). The in-process figures are CPU time of this process (time.process_time): the machine is
+# shared by several agents and its load changes wall times by up to 10x within minutes, while
+# CPU time moves by about 10 %. The `state` figure is wall time of a quiet moment (15:42 UTC),
+# when the base's default geometry was `thesis`.
 BASE = {
-    "solve_labels_thesis": 27_800,
-    "solve_labels_exact": 15_800,
-    "solve_given_phi10_thesis": 73_200,
-    "solve_given_phi10_exact": 33_400,
-    "phi10_thesis_s": 0.086,
-    "phi10_exact_s": 0.121,
+    "solve_labels_thesis": 20_080,
+    "solve_labels_exact": 12_250,
+    "solve_given_phi10_thesis": 71_300,
+    "solve_given_phi10_exact": 26_200,
+    "phi10_thesis_s": 0.120,
+    "phi10_exact_s": 0.147,
     "state_cli_s": 0.249,
+    "state_cli_cpu_s": 0.46,     # user + sys, exact geometry, 17:06 UTC (best of 3)
 }
 BATCH_SAMPLES, BATCH_ROLLS = 4096, 20
 
@@ -54,12 +58,12 @@ def grid():
     return np.meshgrid(np.arange(0.0, 30.01, 0.5), np.arange(5.0, 300.1, 5.0), indexing="ij")
 
 
-def best_of(call, repeats=5):
+def best_of(call, repeats=7, clock=time.process_time):
     best = np.inf
     for _ in range(repeats):
-        start = time.perf_counter()
+        start = clock()
         result = call()
-        best = min(best, time.perf_counter() - start)
+        best = min(best, clock() - start)
     return best, result
 
 
@@ -80,11 +84,11 @@ def measure():
         out[f"residual_{geometry}"] = float(np.nanmax(states.fields["residual"][converged]))
         out[f"converged_{geometry}"] = int(converged.sum())
         out[f"phi10_{geometry}_s"] = best_of(lambda g=geometry: phi10(vehicle, geometry=g))[0]
-    out["state_cli_s"] = best_of(_state_cli)[0]
-    try:
+    out["state_cli_s"] = best_of(_state_cli, 5, time.perf_counter)[0]     # wall, start-up too
+    out["state_cli_cpu_s"] = best_of(_state_cli, 5, _children_cpu)[0]
+    import solver
+    if Path(solver.__file__).with_name("batch.py").exists():   # the base solves one vehicle
         out.update(batch_figures(vehicle))
-    except ImportError:          # a base checkout has no batches
-        pass
     return out
 
 
@@ -98,14 +102,19 @@ def batch_figures(vehicle):
     arrays = {k: vehicle[k] * rng.uniform(0.8, 1.2, (BATCH_SAMPLES, 1)) for k in keys}
     batch = vehicle_batch(vehicle, **arrays)
     rolls = np.linspace(1.0, 20.0, BATCH_ROLLS)
-    start = time.perf_counter()
+    start = time.process_time()
     states = solve(batch, roll_deg=rolls, radius_m=30.0, phi10_deg=np.inf)
-    t_solve = time.perf_counter() - start
-    start = time.perf_counter()
+    t_solve = time.process_time() - start
+    start = time.process_time()
     phi10(batch)
-    t_phi10 = time.perf_counter() - start
+    t_phi10 = time.process_time() - start
     return {"batch_solve": states.fields["valid"].size / t_solve,
             "batch_phi10_s": t_phi10, "batch_physical": int(batch.physical.sum())}
+
+
+def _children_cpu():
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
 
 
 def _state_cli():
@@ -170,7 +179,8 @@ def main():
         ("solve() with phi10 given, exact", "solve_given_phi10_exact", "states/s", True),
         ("one phi10 call, thesis", "phi10_thesis_s", "s", False),
         ("one phi10 call, exact", "phi10_exact_s", "s", False),
-        ("`python -m solver state grand_king --roll 15 --radius 30`", "state_cli_s", "s", False),
+        ("`solver state grand_king --roll 15 --radius 30`, wall", "state_cli_s", "s", False),
+        ("the same, CPU time (user + sys)", "state_cli_cpu_s", "s", False),
     ]
     head = f"{'figure':60s} {'now':>10s} {'base':>10s} {'ratio':>7s}"
     print(head + (f" {'live base':>10s} {'ratio':>7s}" if live else "") + "  (unit)")
