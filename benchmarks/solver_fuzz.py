@@ -16,6 +16,7 @@ ROOT = Path(__file__).resolve().parents[1]
 def main():
     profile = sys.argv[sys.argv.index("--profile") + 1] if "--profile" in sys.argv else "bench"
     os.environ["SOLVER_FUZZ_PROFILE"] = profile
+    os.environ.setdefault("SOLVER_FUZZ_PROGRESS", "500")
     sys.path[:0] = [str(ROOT), str(ROOT / "tests")]
     import test_solver_fuzz as fuzz
 

@@ -25,9 +25,17 @@ PROFILES = {                  # state examples; a tenth as many batches (at most
     "debug": dict(max_examples=200, phases=[Phase.explicit, Phase.generate]),
 }
 PROFILE = os.environ.get("SOLVER_FUZZ_PROFILE", "ci")
-# the deadline is a hang detector, not a speed target: the machine may be shared and loaded
-SETTINGS = settings(**PROFILES[PROFILE], deadline=60_000, database=None, derandomize=True,
-                    suppress_health_check=[HealthCheck.too_slow])
+# the deadline is a hang detector, not a speed target: the machine may be shared and loaded.
+# CI replays the same examples every run; the benchmark draws new ones each time.
+SETTINGS = settings(**PROFILES[PROFILE], deadline=60_000, database=None,
+                    derandomize=PROFILE != "bench", suppress_health_check=[HealthCheck.too_slow])
+PROGRESS = int(os.environ.get("SOLVER_FUZZ_PROGRESS", "0"))   # print a count every N examples
+
+
+def _count(kind):
+    EXAMPLES[kind] += 1
+    if PROGRESS and EXAMPLES[kind] % PROGRESS == 0:
+        print(f"{kind}: {EXAMPLES[kind]} examples", flush=True)
 EXAMPLES = {"states": 0, "batches": 0}      # counted for the benchmark script
 TOLERANCE = 1e-9
 
@@ -131,7 +139,7 @@ def check_states(states):
 @given(vehicle=vehicles(), given_inputs=inputs(), options=OPTIONS,
        with_phi10=st.sampled_from([False, False, False, True]))
 def test_every_state_is_converged_or_marked_invalid(vehicle, given_inputs, options, with_phi10):
-    EXAMPLES["states"] += 1
+    _count("states")
     labels = {} if with_phi10 else {"phi10_deg": 25.0}
     states = solve(vehicle, **given_inputs, **options, **labels)
     check_states(states)
@@ -142,7 +150,7 @@ def test_every_state_is_converged_or_marked_invalid(vehicle, given_inputs, optio
        given_inputs=inputs())
 def test_batches_with_unphysical_samples_never_raise(vehicle, scale, given_inputs):
     """Scaled masses and caster, some of them unphysical (negative or beyond the schema)."""
-    EXAMPLES["batches"] += 1
+    _count("batches")
     factors = np.array(scale)[:, None]
     batch = vehicle_batch(vehicle, m_f=vehicle["m_f"] * factors,
                           epsilon_deg=vehicle["epsilon_deg"] * factors)
