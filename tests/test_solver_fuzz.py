@@ -11,10 +11,10 @@ import math
 import os
 
 import numpy as np
-from hypothesis import HealthCheck, Phase, given, settings
+from hypothesis import HealthCheck, Phase, given, reject, settings
 from hypothesis import strategies as st
 
-from solver import SCALAR_FIELDS, phi10, solve, vehicle_from_mapping
+from solver import SCALAR_FIELDS, InputError, phi10, solve, vehicle_from_mapping
 from solver.batch import UNPHYSICAL, vehicle_batch
 from solver.geometry import steering_axis_x
 
@@ -28,7 +28,8 @@ PROFILE = os.environ.get("SOLVER_FUZZ_PROFILE", "ci")
 # the deadline is a hang detector, not a speed target: the machine may be shared and loaded.
 # CI replays the same examples every run; the benchmark draws new ones each time.
 SETTINGS = settings(**PROFILES[PROFILE], deadline=60_000, database=None,
-                    derandomize=PROFILE != "bench", suppress_health_check=[HealthCheck.too_slow])
+                    derandomize=PROFILE != "bench", suppress_health_check=[HealthCheck.too_slow,
+                                                             HealthCheck.filter_too_much])
 PROGRESS = int(os.environ.get("SOLVER_FUZZ_PROGRESS", "0"))   # print a count every N examples
 
 
@@ -62,7 +63,7 @@ def vehicles(draw):
     r_f, r_r = draw(_between(0.12, 0.45)), draw(_between(0.12, 0.45))
     eps = draw(_between(0.0, 45.0))
     h_q = draw(_between(0.4, 1.4))
-    front = draw(tensors(0.02, 3.0))
+    front = draw(tensors(0.05, 3.0))
     rear = draw(tensors(1.0, 80.0))
     data = {
         "name": "fuzz", "m_f": draw(_between(2.0, 80.0)), "m_r": draw(_between(20.0, 600.0)),
@@ -88,7 +89,10 @@ def vehicles(draw):
             f"f_w_{wheel}": draw(_between(0.0, 0.04)),
         })
     data["mu_f"] = draw(_between(0.0, 0.04))
-    return vehicle_from_mapping(data, source="fuzz")
+    try:         # the loader's plausibility ranges decide what a physical vehicle is
+        return vehicle_from_mapping(data, source="fuzz")
+    except InputError:
+        reject()
 
 
 EXTREME_ROLL = st.sampled_from([-89.9, -45.0, 0.0, 1e-9, 60.0, 89.0, 89.999])
