@@ -4,7 +4,7 @@
 # `column` is the column compared. Speeds in the thesis tables are km/h (SPEC section 3).
 
 scalars:
-  - {source: "Section 4-2", quantity: phi10, case: "phi10 Motorcycle 1", table: comparison, where: {vehicle: motorcycle1, rider: "True"}, column: phi10_deg, thesis: 26, unit: deg}
+  - {source: "Section 4-2", quantity: phi10, case: "phi10 Motorcycle 1", table: comparison, where: {variant: motorcycle1}, column: phi10_deg, thesis: 26, unit: deg}
   - {source: "Section 4-2", quantity: phi10, case: "phi10 Grand King", table: comparison, where: {vehicle: grand_king, rider: "True"}, column: phi10_deg, thesis: 24.4, unit: deg}
   - {source: "Section 5-1", quantity: phi10, case: "phi10 GTR", table: comparison, where: {vehicle: gtr, rider: "True"}, column: phi10_deg, thesis: 19.4, unit: deg}
   - {source: "Table 5-4", quantity: phi10, case: "phi10 EV", table: powertrain, where: {key: ev}, column: phi10_deg, thesis: 20.3, unit: deg}
