@@ -164,6 +164,7 @@ rule report:
         vehicles=list(VEHICLE_FILES.values()),
         code=REPORT_CODE,
         measurements=MEASUREMENT_REPORT_INPUTS,
+        sensitivity=SENSITIVITY_TARGETS + ["workflow/scripts/sensitivity_report.py"],
     output:
         html=report(
             "reports/report.html",

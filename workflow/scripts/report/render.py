@@ -145,6 +145,13 @@ def _measurement(results: Path, embed, labels: dict) -> dict:
     return measurement_report.chapter(results, embed, labels)
 
 
+def _sensitivity(results: Path, embed) -> dict:
+    """The chapter on sensitivity and battery placement (workflow/scripts/sensitivity_report.py)."""
+    import sensitivity_report
+
+    return sensitivity_report.chapter(results, embed)
+
+
 def build(results: Path, plan: dict, config: dict, config_file: Path, vehicle_files: dict,
           command: str = DEFAULT_COMMAND, notes: Path = NOTES) -> tuple[str, dict]:
     c = rctx.Context(results, plan, config, config_file, vehicle_files, notes, command, ROOT)
@@ -155,6 +162,7 @@ def build(results: Path, plan: dict, config: dict, config_file: Path, vehicle_fi
         "validation": c.validation(), "model": c.model(), "appendix": c.appendix(),
         "manifest": c.manifest,
         "measurement": _measurement(results, c.fig, plan["labels"]),
+        "sensitivity": _sensitivity(results, c.fig),
     }
     data["findings"] = findings(data)
     template = environment().get_template("report.html.j2")

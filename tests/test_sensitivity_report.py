@@ -1,0 +1,88 @@
+"""The sensitivity chapter's data: computed sentences, no chapter without results."""
+
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "workflow/scripts"))
+import sensitivity_report as srep  # noqa: E402
+
+
+def row(parameter, s1, st):
+    return {"parameter": parameter, "S1": str(s1), "ST": str(st), "ST_low": str(st - 0.05),
+            "ST_high": str(st + 0.05), "S1_low": "0", "S1_high": "1", "rank": "1"}
+
+
+def test_sentence_names_the_parameters_up_to_half_the_variance():
+    text = srep.sentence("phi10", [row("a", 0.3, 0.35), row("b", 0.25, 0.3), row("c", 0.1, 0.1)])
+    assert text.startswith("φ10: a (ST 0.35, 95 % CI 0.3–0.4) and b (ST 0.3")
+    assert "55% of its variance" in text and "interactions matter" in text
+    one = srep.sentence("phi10", [row("a", 0.8, 0.82), row("b", 0.1, 0.1)])
+    assert "a (ST 0.82" in one and " explains 80%" in one and "b (" not in one
+
+
+def test_heavy_tailed_output_gets_no_ranking():
+    text = srep.sentence("ratio_R30_phi15", [row("r_f", 3.4, 2e4), row("b_r", 0.1, 0.2)])
+    assert "no reliable indices" in text and "r_f" in text
+
+
+def test_no_chapter_without_results(tmp_path):
+    assert srep.chapter(tmp_path, lambda rel: rel) == {"outputs": [], "placement": []}
+
+
+def test_the_chapter_renders_from_the_study_outputs(tmp_path):
+    """Run the study's scripts in-process on a small design, render the report around them."""
+    import copy
+
+    import placement_figures
+    import placement_sweep
+    import sensitivity_chunk
+    import sensitivity_estimate
+    import sensitivity_figures
+    import sensitivity_tornado
+    import yaml
+    from test_report_fixtures import make_figures, make_results, render
+
+    from workflow.lib.plan import build_plan
+
+    results, cfg, vdir = make_results(tmp_path / "report")
+    make_figures(results, cfg)
+    with open(ROOT / "config/config.yaml", encoding="utf-8") as handle:
+        config = yaml.safe_load(handle)
+    config["sensitivity"] = {"base": "grand_king", "parameters": ["p", "m_r"],
+                             "outputs": ["phi10", "torque_R30_phi15"], "sample_size": 8,
+                             "chunks": 1, "bootstrap_resamples": 20,
+                             "phi10_resolution_deg": 0.05}
+    config["placement"]["variants"] = ["hybrid_a"]
+    config["placement"]["grid_points"] = 2
+    plan = build_plan(copy.deepcopy(config))
+    sens, place = plan.sensitivity, plan.placement
+    s, f, p = results / "sensitivity", results / "figures", results / "placement"
+    for folder in (s, f / "sensitivity", f / "placement", p):
+        folder.mkdir(parents=True, exist_ok=True)
+    sensitivity_chunk.main({}, {"table": s / "c.csv"}, {**sens, "index": 0})
+    sensitivity_estimate.main({"chunks": [s / "c.csv"]},
+                              {k: s / f"{k}.{'json' if k == 'summary' else 'csv'}"
+                               for k in ("indices", "convergence", "summary")}, sens)
+    tornado = {k: v for k, v in sens["tornado"].items() if k != "vehicle_file"}
+    sensitivity_tornado.main({"vehicle": sens["tornado"]["vehicle_file"]},
+                             {"table": s / "tornado.csv"}, tornado)
+    sensitivity_figures.main(
+        {k: s / f"{k}.{'json' if k == 'summary' else 'csv'}"
+         for k in ("indices", "convergence", "summary", "tornado")},
+        {k: f / "sensitivity" / f"{k}.png" for k in ("indices", "convergence", "tornado")}, {})
+    placement_sweep.main({"vehicle": place["vehicle_file"]},
+                         {"grid": p / "hybrid_a.csv", "summary": p / "hybrid_a.json"},
+                         {**place, **place["variants"]["hybrid_a"], "variant": "hybrid_a"})
+    placement_figures.main({"grids": [p / "hybrid_a.csv"], "summaries": [p / "hybrid_a.json"]},
+                           {"figures": [f / "placement/hybrid_a.png"],
+                            "table": p / "placement.csv"}, {})
+    out = tmp_path / "report.html"
+    render(results, cfg, vdir, out)
+    html = out.read_text(encoding="utf-8")
+    assert "Which parameters matter, and where the battery goes" in html
+    assert "φ10: " in html and "of its variance by first-order effects alone" in html
+    for key in ("fig-sens-indices", "tab-sens-ranked", "fig-sens-tornado", "fig-place-hybrid_a",
+                "tab-place-hybrid_a"):
+        assert f'id="{key}"' in html
+    assert "optimum" in html and "engine bay" in html

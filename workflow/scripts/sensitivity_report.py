@@ -1,0 +1,92 @@
+"""Data of the report chapter "Which parameters matter, and where the battery goes" (issue 9),
+from results/sensitivity/ and results/placement/. Empty (no chapter) without those results.
+
+Every sentence is computed from the tables: the parameters named for an output are the
+top-ranked by total index until their first-order indices add up to half the variance (at most
+four), with their intervals."""
+
+from __future__ import annotations
+
+import csv
+import json
+from pathlib import Path
+
+from solver.sensitivity import OUTPUTS
+
+POSITIONS = {"engine_bay": "engine bay", "footboard": "footboard", "trunk": "trunk",
+             "optimum": "optimum"}
+
+
+def g3(x) -> str:
+    return "–" if x in (None, "", "nan") else f"{float(x):.3g}"
+
+
+def _rows(path):
+    with open(path, encoding="utf-8", newline="") as handle:
+        return list(csv.DictReader(handle))
+
+
+def sentence(name, rows):
+    """One sentence naming the parameters that explain most of the output's variance."""
+    label = OUTPUTS[name][0]
+    wild = [r for r in rows if not all(-0.2 <= float(r[k]) <= 1.2 for k in ("S1", "ST"))]
+    if wild:        # a heavy-tailed output: a few extreme samples carry the variance
+        return (f"{label}: no reliable indices at this sample size: {len(wild)} estimate(s) "
+                f"lie outside [-0.2, 1.2] (e.g. {wild[0]['parameter']}: S1 {g3(wild[0]['S1'])}, "
+                f"ST {g3(wild[0]['ST'])}); the output's variance is carried by a few extreme "
+                "samples (ξ grows without bound near the δ = 0 line).")
+    chosen, first = [], 0.0
+    for r in rows:
+        chosen.append(r)
+        first += max(float(r["S1"]), 0.0)
+        if first >= 0.5 or len(chosen) == 4:
+            break
+    parts = [f"{r['parameter']} (ST {g3(r['ST'])}, 95 % CI {g3(r['ST_low'])}–{g3(r['ST_high'])})"
+             for r in chosen]
+    names = parts[0] if len(parts) == 1 else ", ".join(parts[:-1]) + " and " + parts[-1]
+    verb = "explains" if len(parts) == 1 else "explain"
+    text = f"{label}: {names} {verb} {first:.0%} of its variance by first-order effects alone"
+    total = sum(max(float(r["S1"]), 0.0) for r in rows)
+    if total < 0.7:
+        text += f" (all first-order indices sum to {total:.2f}: interactions matter)"
+    return text + "."
+
+
+def chapter(results, embed) -> dict:
+    results = Path(results)
+    summary_path = results / "sensitivity" / "summary.json"
+    out = {"outputs": [], "placement": []}
+    if summary_path.exists():
+        summary = json.loads(summary_path.read_text(encoding="utf-8"))
+        by_output = {}
+        for r in _rows(results / "sensitivity" / "indices.csv"):
+            by_output.setdefault(r["output"], []).append(r)
+        for name, info in summary["outputs"].items():
+            rows = by_output.get(name, [])
+            out["outputs"].append({
+                "label": OUTPUTS[name][0], "unit": OUTPUTS[name][1],
+                "estimated": info["estimated"], "invalid_rows": info["invalid_rows"],
+                "rows_total": info["rows"],
+                "sentence": sentence(name, rows) if rows else None,
+                "top": [{"parameter": r["parameter"], "rank": r["rank"], "S1": g3(r["S1"]),
+                         "S1_ci": f"{g3(r['S1_low'])}–{g3(r['S1_high'])}", "ST": g3(r["ST"]),
+                         "ST_ci": f"{g3(r['ST_low'])}–{g3(r['ST_high'])}"} for r in rows[:5]]})
+        out.update({
+            "sample_size": summary["sample_size"], "n_parameters": len(summary["parameters"]),
+            "parameters": ", ".join(summary["parameters"]),
+            "indices_img": embed("sensitivity/indices.png"),
+            "convergence_img": embed("sensitivity/convergence.png"),
+            "tornado_img": embed("sensitivity/tornado.png")})
+    table = results / "placement" / "placement.csv"
+    if table.exists():
+        rows = _rows(table)
+        variants = list(dict.fromkeys(r["variant"] for r in rows))
+        out["placement"] = [{"variant": v, "img": embed(f"placement/{v}.png"),
+                             "rows": [{"position": POSITIONS.get(r["position"], r["position"]),
+                                       **{k: g3(r[k]) for k in ("x_m", "z_m", "phi10",
+                                                                "torque_R30_phi15",
+                                                                "ratio_R30_phi15",
+                                                                "front_share")}}
+                                      for r in rows if r["variant"] == v]}
+                            for v in variants]
+    return out
