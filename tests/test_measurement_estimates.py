@@ -90,3 +90,15 @@ def test_report_vehicle_table_marks_estimated_values(tmp_path):
     values = {r["symbol"]: r["values"][0] for r in table["body"]}
     marked = {k for k, v in values.items() if v.endswith("(estimated)")}
     assert marked == set(front)
+
+
+def test_every_estimate_rule_is_cited_in_the_vehicle_schema():
+    """The schema a user reads names the rule that fills each estimable key (one source: the
+    Rule's formula text), so the two cannot drift apart."""
+    import yaml
+
+    from solver.vehicle import SCHEMA_PATH
+
+    props = yaml.safe_load(SCHEMA_PATH.read_text())["properties"]
+    for rule in RULES:
+        assert rule.formula in props[rule.key]["description"], rule.key

@@ -16,16 +16,16 @@ properties:
   name: {type: string, minLength: 1, description: "a non-empty display name"}
   m_f: {$ref: "#/$defs/positive", description: "front assembly mass (kg), > 0", x-kind: mass, x-plausible: [0.5, 1000], x-usual: [3, 80]}
   m_r: {$ref: "#/$defs/positive", description: "rear assembly mass incl. rider (kg), > 0", x-kind: mass, x-plausible: [5, 1000], x-usual: [30, 500]}
-  I_xf: {$ref: "#/$defs/positive", description: "front inertia about x_f (kg m^2), > 0", x-kind: inertia, x-plausible: [0.001, 100], x-usual: [0.05, 10]}
-  I_yf: {$ref: "#/$defs/positive", description: "front inertia about y_f (kg m^2), > 0", x-kind: inertia, x-plausible: [0.001, 100], x-usual: [0.05, 10]}
-  I_zf: {$ref: "#/$defs/positive", description: "front inertia about the steering axis (kg m^2), > 0", x-kind: inertia, x-plausible: [0.001, 100], x-usual: [0.01, 5]}
+  I_xf: {$ref: "#/$defs/positive", description: "front inertia about x_f (kg m^2), > 0; may be `estimate`: m_f (1.07 r_f)^2 (solver/estimates.py; factor: median over the thesis's five machines)", x-kind: inertia, x-plausible: [0.001, 100], x-usual: [0.05, 10]}
+  I_yf: {$ref: "#/$defs/positive", description: "front inertia about y_f (kg m^2), > 0; may be `estimate`: m_f (1.12 r_f)^2 (solver/estimates.py; factor: median over the thesis's five machines)", x-kind: inertia, x-plausible: [0.001, 100], x-usual: [0.05, 10]}
+  I_zf: {$ref: "#/$defs/positive", description: "front inertia about the steering axis (kg m^2), > 0; may be `estimate`: m_f (0.47 r_f)^2 (solver/estimates.py; factor: median over the thesis's five machines)", x-kind: inertia, x-plausible: [0.001, 100], x-usual: [0.01, 5]}
   I_xzf: {$ref: "#/$defs/any", description: "front product of inertia, +integral x_f z_f dm (kg m^2); default 0", x-kind: inertia, x-plausible: [-50, 50], x-usual: [-5, 5]}
-  I_xr: {$ref: "#/$defs/positive", description: "rear roll inertia (kg m^2), > 0", x-kind: inertia, x-plausible: [0.01, 1000], x-usual: [1, 200]}
-  I_yr: {$ref: "#/$defs/positive", description: "rear pitch inertia (kg m^2), > 0", x-kind: inertia, x-plausible: [0.01, 1000], x-usual: [1, 300]}
-  I_zr: {$ref: "#/$defs/positive", description: "rear yaw inertia (kg m^2), > 0", x-kind: inertia, x-plausible: [0.01, 1000], x-usual: [1, 200]}
-  I_xzr: {$ref: "#/$defs/any", description: "rear product of inertia, +integral x z dm, z down (kg m^2)", x-kind: inertia, x-plausible: [-300, 300], x-usual: [-30, 30]}
-  I_wf: {$ref: "#/$defs/nonnegative", description: "front wheel spin inertia (kg m^2), >= 0", x-kind: inertia, x-plausible: [0, 20], x-usual: [0.02, 3]}
-  I_wr: {$ref: "#/$defs/nonnegative", description: "rear wheel spin inertia (kg m^2), >= 0", x-kind: inertia, x-plausible: [0, 20], x-usual: [0.02, 3]}
+  I_xr: {$ref: "#/$defs/positive", description: "rear roll inertia (kg m^2), > 0; may be `estimate`: m_r (0.61 h_r)^2 (solver/estimates.py; factor: median over the thesis's five machines)", x-kind: inertia, x-plausible: [0.01, 1000], x-usual: [1, 200]}
+  I_yr: {$ref: "#/$defs/positive", description: "rear pitch inertia (kg m^2), > 0; may be `estimate`: m_r (0.35 p)^2 (solver/estimates.py; factor: median over the thesis's five machines)", x-kind: inertia, x-plausible: [0.01, 1000], x-usual: [1, 300]}
+  I_zr: {$ref: "#/$defs/positive", description: "rear yaw inertia (kg m^2), > 0; may be `estimate`: m_r (0.23 p)^2 (solver/estimates.py; factor: median over the thesis's five machines)", x-kind: inertia, x-plausible: [0.01, 1000], x-usual: [1, 200]}
+  I_xzr: {$ref: "#/$defs/any", description: "rear product of inertia, +integral x z dm, z down (kg m^2); may be `estimate`: 0 (the tabled products change sign from machine to machine) (solver/estimates.py; factor: median over the thesis's five machines)", x-kind: inertia, x-plausible: [-300, 300], x-usual: [-30, 30]}
+  I_wf: {$ref: "#/$defs/nonnegative", description: "front wheel spin inertia (kg m^2), >= 0; may be `estimate`: 0.43 m_f r_f^2 (a ring of 43 % of the front mass) (solver/estimates.py; factor: median over the thesis's five machines)", x-kind: inertia, x-plausible: [0, 20], x-usual: [0.02, 3]}
+  I_wr: {$ref: "#/$defs/nonnegative", description: "rear wheel spin inertia (kg m^2), >= 0; may be `estimate`: 1.2 (I_wf / r_f^2) r_r^2 (a ring 1.2 times the front wheel's mass) (solver/estimates.py; factor: median over the thesis's five machines)", x-kind: inertia, x-plausible: [0, 20], x-usual: [0.02, 3]}
   p: {$ref: "#/$defs/positive", description: "wheelbase (m), > 0", x-kind: length, x-plausible: [0.5, 3], x-usual: [0.9, 2]}
   a_n: {type: number, minimum: -0.5, maximum: 0.5, description: "normal trail (m), between -0.5 and 0.5", x-kind: length, x-plausible: [-0.5, 0.5], x-usual: [0, 0.25]}
   epsilon_deg: {type: number, minimum: 0, exclusiveMaximum: 90, description: "caster angle (deg), 0 <= caster < 90", x-kind: angle, x-plausible: [0, 89.9], x-usual: [10, 40]}
@@ -35,8 +35,8 @@ properties:
   rho_r: {$ref: "#/$defs/positive", description: "rear torus centre-line radius (m), 0 < rho_r <= r_r", x-kind: length, x-plausible: [0.02, 0.6], x-usual: [0.1, 0.45]}
   b_r: {$ref: "#/$defs/any", description: "rear centre of mass ahead of the rear contact (m)", x-kind: length, x-plausible: [-1, 3], x-usual: [0.1, 1.2]}
   h_r: {$ref: "#/$defs/positive", description: "rear centre-of-mass height (m), > 0", x-kind: length, x-plausible: [0.05, 2], x-usual: [0.3, 1.2]}
-  e_f: {$ref: "#/$defs/any", description: "front centre of mass ahead of the steering axis (m)", x-kind: length, x-plausible: [-0.5, 0.5], x-usual: [-0.15, 0.15]}
-  l_z: {$ref: "#/$defs/any", description: "front centre of mass below Q along the steering axis (m)", x-kind: length, x-plausible: [-1, 1.5], x-usual: [-0.2, 0.8]}
+  e_f: {$ref: "#/$defs/any", description: "front centre of mass ahead of the steering axis (m); may be `estimate`: 0.5 (r_f sin(caster) - a_n): half way from the axis to the front axle (solver/estimates.py; factor: median over the thesis's five machines)", x-kind: length, x-plausible: [-0.5, 0.5], x-usual: [-0.15, 0.15]}
+  l_z: {$ref: "#/$defs/any", description: "front centre of mass below Q along the steering axis (m); may be `estimate`: 0.59 (h_q - r_f) / cos(caster): 59 % of the axis from Q to axle height (solver/estimates.py; factor: median over the thesis's five machines)", x-kind: length, x-plausible: [-1, 1.5], x-usual: [-0.2, 0.8]}
   b_q: {$ref: "#/$defs/any", description: "point Q of the steering axis ahead of the rear contact (m)", x-kind: length, x-plausible: [-0.5, 3.5], x-usual: [0.5, 2]}
   h_q: {$ref: "#/$defs/positive", description: "height of Q (m), > 0", x-kind: length, x-plausible: [0.05, 2], x-usual: [0.3, 1.3]}
   rider_in_rear: {enum: [stated, assumed], description: "whether the table states that the rider is included in m_r and the rear inertias (stated, the default) or this is assumed (assumed: the vehicle is marked approximate)"}

@@ -1,1 +1,0 @@
-../../solver/schemas/vehicle.schema.yaml
