@@ -81,15 +81,15 @@ def test_estimated_key_is_a_calibration_target():
 def test_report_vehicle_table_marks_estimated_values(tmp_path):
     import sys
     sys.path.insert(0, str(VEHICLES.parents[1] / "workflow" / "scripts"))
-    import report_config
+    from report import inputs
 
     path = tmp_path / "partial.yaml"
     front = ("I_xf", "I_yf", "I_zf", "l_z")      # a whole tensor: mixed ones may be unphysical
     path.write_text(yaml.safe_dump(without(TABLES["gtr"], front, "estimate")))
-    table = report_config.vehicle_tables([("partial", path)])
-    values = {r["symbol"]: r["values"][0] for r in table["body"]}
-    marked = {k for k, v in values.items() if v.endswith("(estimated)")}
+    table = inputs.vehicle_tables([("partial", path)])
+    marked = {r["symbol"] for r in table["body"] if r["estimated"][0]}
     assert marked == set(front)
+    assert all(np.isfinite(r["values"][0]) for r in table["body"] if r["symbol"] in front)
 
 
 def test_every_estimate_rule_is_cited_in_the_vehicle_schema():
