@@ -101,4 +101,4 @@ def test_every_estimate_rule_is_cited_in_the_vehicle_schema():
 
     props = yaml.safe_load(SCHEMA_PATH.read_text())["properties"]
     for rule in RULES:
-        assert rule.formula in props[rule.key]["description"], rule.key
+        assert props[rule.key]["x-estimate"].startswith(rule.formula + " ("), rule.key
