@@ -110,3 +110,23 @@ def config_file_of(workflow) -> str:
     if path.is_absolute() and path.is_relative_to(Path.cwd()):
         name = str(path.relative_to(Path.cwd()))
     return name
+
+
+# A job that a cluster executor (Slurm) spawns gets --configfiles but not
+# --replace-workflow-config (Snakemake 9.27), so it would see config/config.yaml extended by the
+# run's config instead of replaced: another config than the main process. The main process
+# passes its choice on through the environment (sbatch --export=ALL), the job applies it.
+# (Optional, so not an `envvars:` directive, which would require it.)
+REPLACE_CONFIG_ENV = "CORNERING_REPLACE_WORKFLOW_CONFIG"
+
+
+def follow_the_main_process_config(workflow, config) -> None:
+    """Make a spawned job's `config` the one its main process uses (see above)."""
+    import copy
+    import os
+
+    if workflow.config_settings.replace_workflow_config:
+        os.environ[REPLACE_CONFIG_ENV] = "1"
+    elif os.environ.get(REPLACE_CONFIG_ENV) == "1" and workflow.overwrite_configfiles:
+        config.clear()
+        config.update(copy.deepcopy(workflow.config_settings.overwrite_config))

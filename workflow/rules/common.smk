@@ -3,8 +3,6 @@
 # The plan is built when Snakemake parses the workflow, so bad input stops the run before any
 # job starts, with one line naming the file, the key, the value and what was expected.
 
-import copy
-import os
 import sys
 from pathlib import Path
 
@@ -14,19 +12,10 @@ if str(ROOT) not in sys.path:
 
 from solver.errors import InputError  # noqa: E402 (needs the path above)
 from workflow.lib import plan as _plan  # noqa: E402
-from workflow.lib.config import config_file_of  # noqa: E402
+from workflow.lib.config import config_file_of, follow_the_main_process_config  # noqa: E402
 
-# A job that a cluster executor (Slurm) spawns gets --configfiles but not
-# --replace-workflow-config (Snakemake 9.27), so it would see config/config.yaml extended by the
-# run's config instead of replaced: another config than the main process. The main process
-# passes its choice on through the environment (sbatch --export=ALL), the job applies it.
-# (Optional, so not an `envvars:` directive, which would require it.)
-REPLACE_CONFIG_ENV = "CORNERING_REPLACE_WORKFLOW_CONFIG"
-if workflow.config_settings.replace_workflow_config:
-    os.environ[REPLACE_CONFIG_ENV] = "1"
-elif os.environ.get(REPLACE_CONFIG_ENV) == "1" and workflow.overwrite_configfiles:
-    config.clear()
-    config.update(copy.deepcopy(workflow.config_settings.overwrite_config))
+follow_the_main_process_config(workflow, config)  # cluster jobs: see workflow/lib/config.py
+
 
 class PipelineInputError(SystemExit):
     """Stops Snakemake with exactly one line (SystemExit: no traceback is printed)."""
