@@ -83,6 +83,6 @@ def test_the_chapter_renders_from_the_study_outputs(tmp_path):
     assert "Which parameters matter, and where the battery goes" in html
     assert "φ10: " in html and "of its variance by first-order effects alone" in html
     for key in ("fig-sens-indices", "tab-sens-ranked", "fig-sens-tornado", "fig-place-hybrid_a",
-                "tab-place-hybrid_a"):
+                "tab-place"):
         assert f'id="{key}"' in html
     assert "optimum" in html and "engine bay" in html
