@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import csv
 import json
+import os
+import signal
 import subprocess
 import sys
 import time
@@ -119,7 +121,14 @@ def test_a_second_run_in_the_same_directory_stops_at_the_lock(tiny_run, tmp_path
         assert first.poll() is None, first.communicate()[0]
         assert time.monotonic() < deadline, "the first run never took the lock"
         time.sleep(0.05)
-    second = snakemake(wd)
+    # Hold the first run while the second starts: on a quiet machine the tiny run can finish
+    # before the second has built its DAG, and the test would race instead of test the lock.
+    os.kill(first.pid, signal.SIGSTOP)
+    try:
+        assert any(locks.iterdir()), "the first run let go of the lock before it was held"
+        second = snakemake(wd)
+    finally:
+        os.kill(first.pid, signal.SIGCONT)
     log = first.communicate(timeout=600)[0]
     assert first.returncode == 0, log
     out = second.stdout + second.stderr
