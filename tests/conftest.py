@@ -5,6 +5,7 @@ Slurm fails instead (.ci/run installs both), so CI never passes without running 
 from __future__ import annotations
 
 import contextlib
+import fcntl
 import importlib.util
 import io
 import os
@@ -46,6 +47,14 @@ NEEDS = {"browser": missing_browser_tools, "chromium": missing_browser_tools,
 def pytest_configure(config):
     config.addinivalue_line("markers", "slurm: runs the workflow on a real one-node Slurm "
                                        "cluster (Debian's slurm-wlm and munge)")
+
+
+def pytest_collection_modifyitems(config, items):
+    """The Slurm tests first. They take about three minutes of mostly waiting for the cluster,
+    and with `--dist loadfile` a file starts when a worker takes it in collection order: started
+    last, their waiting is the end of the run with the other worker idle; started first, it
+    overlaps the CPU-bound files."""
+    items.sort(key=lambda item: item.get_closest_marker("slurm") is None)   # stable sort
 
 
 @pytest.hookimpl(hookwrapper=True)
@@ -109,24 +118,51 @@ def tables(workdir: Path) -> dict[str, bytes]:
     return {p.name: p.read_bytes() for p in sorted((workdir / "results/tables").glob("*.csv"))}
 
 
+def built_once(tmp_path_factory, name: str, build) -> Path:
+    """The folder `build(folder)` fills, made once per test session and shared read-only by
+    the pytest-xdist workers (a session fixture is otherwise built once per worker: the tiny
+    run twice, for some 30 CPU-seconds). The first worker builds it under an exclusive lock on
+    the session's shared temporary folder; the others wait and use it. A failed build leaves
+    no marker, so the next worker tries again and fails with its own message."""
+    if os.environ.get("PYTEST_XDIST_WORKER") is None:      # one process: nothing to share
+        folder = tmp_path_factory.mktemp(name)
+        build(folder)
+        return folder
+    shared = tmp_path_factory.getbasetemp().parent         # the same for every worker
+    folder, done = shared / name, shared / f"{name}.done"
+    with open(shared / f"{name}.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if not done.exists():
+            shutil.rmtree(folder, ignore_errors=True)
+            folder.mkdir()
+            build(folder)
+            done.touch()
+    return folder
+
+
+def _build_tiny_run(folder: Path) -> None:
+    proc = snakemake(make_workdir(folder))
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+
+
 @pytest.fixture(scope="session")
 def tiny_run(tmp_path_factory) -> Path:
-    """One complete run of the tiny config, shared by the tests that only read it."""
-    workdir = make_workdir(tmp_path_factory.mktemp("tiny"))
-    proc = snakemake(workdir)
-    assert proc.returncode == 0, proc.stdout + proc.stderr
-    return workdir
+    """One complete run of the tiny config, shared by the tests that only read it (a test
+    that runs on from it works in a copy: tiny_copy)."""
+    return built_once(tmp_path_factory, "tiny", _build_tiny_run)
 
 
 @pytest.fixture(scope="session")
 def tiny_report(tiny_run, tmp_path_factory) -> Path:
     """A copy of the tiny run with its report rendered by the report rules, shared by the
     report and measurement tests (they read it, or copy it and run on from it)."""
-    dst = tmp_path_factory.mktemp("tiny_report") / "run"
-    shutil.copytree(tiny_run, dst, symlinks=False)
-    proc = snakemake(dst, targets=["reports/report.html"])
-    assert proc.returncode == 0, proc.stdout + proc.stderr
-    return dst
+    def build(folder: Path) -> None:
+        dst = folder / "run"
+        shutil.copytree(tiny_run, dst, symlinks=False)
+        proc = snakemake(dst, targets=["reports/report.html"])
+        assert proc.returncode == 0, proc.stdout + proc.stderr
+
+    return built_once(tmp_path_factory, "tiny_report", build) / "run"
 
 
 @pytest.fixture

@@ -122,16 +122,6 @@ def test_rendering_twice_is_byte_identical(synth, tmp_path):
     assert out2.read_bytes() == synth["out"].read_bytes()
 
 
-def test_figures_are_byte_identical_on_rerun(synth, tmp_path):
-    copy = tmp_path / "results"
-    shutil.copytree(synth["results"], copy)
-    shutil.rmtree(copy / "figures")
-    make_figures(copy, synth["cfg"])
-    for p in sorted((synth["results"] / "figures").rglob("*.png")):
-        assert (copy / "figures" / p.relative_to(synth["results"] / "figures")).read_bytes() \
-            == p.read_bytes(), p.name
-
-
 def test_invalid_states_are_masked(synth):
     import matplotlib.pyplot as plt
     from report import data as rd

@@ -1,9 +1,9 @@
-"""Issue 8: switching `maps.geometry` or `maps.equations` in config works end to end. Every
-combination other than the default (exact, printed; tests/test_report_e2e.py renders that one)
-runs the tiny pipeline to its report, which then carries the per-vehicle figures and states the
-run's options. The other studies are switched off in these runs: the switch acts on the
-per-vehicle solves, figures and report, and each study's own variants are checked at the plan
-level (tests/test_pipeline_config.py)."""
+"""Issue 8: switching `maps.geometry` or `maps.equations` in config works end to end. The
+default (exact, printed) is rendered by tests/test_report_e2e.py; each combination here, one per
+switch that the default does not set, runs the tiny pipeline to its report, which then carries
+the per-vehicle figures and states the run's options. The other studies are switched off in
+these runs: the switch acts on the per-vehicle solves, figures and report, and each study's own
+variants are checked at the plan level (tests/test_pipeline_config.py)."""
 
 from __future__ import annotations
 
@@ -16,8 +16,10 @@ from conftest import snakemake
 pytestmark = pytest.mark.slow
 
 
-@pytest.mark.parametrize(("geometry", "equations"),
-                         [("thesis", "printed"), ("exact", "appendix"), ("thesis", "appendix")])
+# (thesis, printed) is left out: (thesis, appendix) switches the geometry through the same
+# rules, and the tiny run's model-options study solves and reports Grand King under
+# (thesis, printed) itself.
+@pytest.mark.parametrize(("geometry", "equations"), [("exact", "appendix"), ("thesis", "appendix")])
 def test_every_option_combination_renders(tiny_run, tmp_path, geometry, equations):
     run = tmp_path / "run"
     shutil.copytree(tiny_run, run, symlinks=False)
