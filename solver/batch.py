@@ -121,6 +121,34 @@ def as_batch(vehicle):
     return VehicleBatch(vehicle, {}, (), np.array("", dtype=object), kernel_constants(vehicle))
 
 
+def _stack(values):
+    """One kernel constant of several vehicles as one array (dicts and tuples part by part)."""
+    first = values[0]
+    if isinstance(first, dict):
+        if "aero" in first and len({v["aero"] for v in values}) > 1:
+            # the air's terms would be evaluated, as zeros, for vehicles without air keys:
+            # not always their own bits (the sign of a zero), so such vehicles are not mixed
+            raise ValueError("stack_vehicles: vehicles with and without air keys")
+        return {k: (first[k] if k == "aero" else _stack([v[k] for v in values])) for k in first}
+    if isinstance(first, tuple):
+        return tuple(_stack(list(parts)) for parts in zip(*values, strict=True))
+    return np.array(values, dtype=float)
+
+
+def stack_vehicles(vehicles):
+    """Validated vehicles (any bodies, tyres and air keys) as one VehicleBatch of shape (n,), so
+    that n vehicles solve in one call: sample i is vehicles[i] exactly, each already checked by
+    solver.vehicle when it was loaded or built. The first is the batch's base (its name is the
+    one a batch-wide message gives). Vehicles with air keys (CxA, CzA) and vehicles without are
+    stacked separately (ValueError)."""
+    vehicles = list(vehicles)
+    if not vehicles:
+        raise ValueError("stack_vehicles: no vehicles")
+    n = len(vehicles)
+    return VehicleBatch(vehicles[0], {}, (n,), np.full(n, "", dtype=object),
+                        _stack([kernel_constants(v) for v in vehicles]))
+
+
 # What the flat rear keys cannot hold, batchable too (a battery pack moved sideways): the rear
 # assembly's centre-of-mass y and its products of inertia I_xy, I_yz (J_xy = -I_xy, as I_xzr)
 REAR_EXTRA_KEYS = ("y_r", "I_xyr", "I_yzr")

@@ -27,7 +27,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .batch import VehicleBatch, _map_arrays, as_batch
+from .batch import VehicleBatch, _map_arrays, as_batch, kernel_constants, stack_vehicles
 from .equilibrium import G
 from .states import phi10, solve
 
@@ -206,20 +206,50 @@ def _record(quantity, value, corner="", radius_m=None):
             "valid": ok}
 
 
+def metric_records(values: dict, i: int, corners=REFERENCE_CORNERS, line_radius_m=50.0,
+                   gradient_radius_m=30.0) -> list[dict]:
+    """Sample i of batch_metrics' arrays as the dashboard's records (quantity, corner,
+    radius_m, value, unit, valid), in the order of DEFINITIONS."""
+    out = [_record("phi10", values[("phi10", "")][i], radius_m=10.0)]
+    for c in corners:
+        for q in CORNER_QUANTITIES:
+            out.append(_record(q, values[(q, c["key"])][i], c["key"], c["radius_m"]))
+    for q in LINE_FIELDS:
+        out.append(_record(q, values[(q, "")][i], radius_m=line_radius_m))
+    for q in ("torque_gradient", "roll_gradient"):
+        out.append(_record(q, values[(q, "")][i], radius_m=gradient_radius_m))
+    return out
+
+
 def vehicle_metrics(vehicle, *, corners=REFERENCE_CORNERS, line_radius_m=50.0,
                     gradient_radius_m=30.0, gradient_roll_deg=15.0, gradient_step_deg=1.0,
                     **options) -> list[dict]:
     """The dashboard metrics of one vehicle under `options` (those `solve()` accepts)."""
-    values = batch_metrics(vehicle, corners=corners, line_radius_m=line_radius_m,
-                           gradient_radius_m=gradient_radius_m,
-                           gradient_roll_deg=gradient_roll_deg,
-                           gradient_step_deg=gradient_step_deg, **options)
-    out = [_record("phi10", values[("phi10", "")][0], radius_m=10.0)]
-    for c in corners:
-        for q in CORNER_QUANTITIES:
-            out.append(_record(q, values[(q, c["key"])][0], c["key"], c["radius_m"]))
-    for q in LINE_FIELDS:
-        out.append(_record(q, values[(q, "")][0], radius_m=line_radius_m))
-    for q in ("torque_gradient", "roll_gradient"):
-        out.append(_record(q, values[(q, "")][0], radius_m=gradient_radius_m))
+    return fleet_metrics([vehicle], corners=corners, line_radius_m=line_radius_m,
+                         gradient_radius_m=gradient_radius_m,
+                         gradient_roll_deg=gradient_roll_deg,
+                         gradient_step_deg=gradient_step_deg, **options)[0]
+
+
+def fleet_metrics(vehicles, *, corners=REFERENCE_CORNERS, line_radius_m=50.0,
+                  gradient_radius_m=30.0, gradient_roll_deg=15.0, gradient_step_deg=1.0,
+                  **options) -> list[list[dict]]:
+    """The dashboard metrics of several vehicles under the same options, solved as one batch
+    (solver.batch.stack_vehicles; vehicles with air keys as a second one): one list of records
+    per vehicle, in order, each with the bits the vehicle gets on its own (states are solved
+    independently; tests/test_report_metrics.py checks it)."""
+    vehicles = list(vehicles)
+    groups: dict[bool, list[int]] = {}
+    for i, v in enumerate(vehicles):
+        groups.setdefault(bool(kernel_constants(v)["aero"]), []).append(i)
+    out: list = [None] * len(vehicles)
+    for members in groups.values():
+        part = [vehicles[i] for i in members]
+        batch = part[0] if len(part) == 1 else stack_vehicles(part)
+        values = batch_metrics(batch, corners=corners, line_radius_m=line_radius_m,
+                               gradient_radius_m=gradient_radius_m,
+                               gradient_roll_deg=gradient_roll_deg,
+                               gradient_step_deg=gradient_step_deg, **options)
+        for j, i in enumerate(members):
+            out[i] = metric_records(values, j, corners, line_radius_m, gradient_radius_m)
     return out

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -98,3 +100,22 @@ def test_one_implementation_for_a_batch_and_for_one_vehicle(gk):
                 assert np.isnan(got)
             else:
                 assert got == pytest.approx(r["value"], rel=1e-12, abs=1e-12)
+
+
+def test_a_fleet_batch_gives_each_vehicle_its_own_bits():
+    """metrics.csv solves every variant in one batch (solver.metrics.fleet_metrics): each
+    vehicle's records are exactly those it gets alone, the five vehicles, a body-edited variant
+    and a vehicle with air keys (stacked on its own) included, and nothing depends on order."""
+    from solver.metrics import fleet_metrics
+
+    vdir = Path(__file__).resolve().parents[1] / "config/vehicles"
+    fleet = [load_vehicle(p) for p in sorted(vdir.glob("*.yaml"))]
+    assert len(fleet) == 5
+    fleet.append(fleet[0].with_params(p=fleet[0].params["p"] * 1.1, m_f=14.0))
+    fleet.append(fleet[1].with_params(CxA=0.45, CzA=0.08, b_a=0.5, h_a=0.85))
+    together = fleet_metrics(fleet, geometry="exact")
+    backwards = fleet_metrics(fleet[::-1], geometry="exact")[::-1]
+    for vehicle, mine, reversed_mine in zip(fleet, together, backwards, strict=True):
+        alone = vehicle_metrics(vehicle, geometry="exact")
+        assert mine == alone == reversed_mine, vehicle.name
+        assert any(r["valid"] for r in alone)

@@ -25,7 +25,7 @@ VARIANT_FIGURE_FILES = [
     for f in _rp.variant_figures(v).values()
 ]
 STUDY_FIGURE_KEYS = [f["key"] for f in REPORT_PLAN["study_figures"]]
-METRIC_FILES = [f"results/metrics/{v}.json" for v in REPORT_PLAN["metric_variants"]]
+METRIC_VEHICLE_FILES = sorted({PLAN.variants[v].vehicle_file for v in REPORT_PLAN["metric_variants"]})
 REPORT_TABLES = {
     **STUDY_TABLES,
     "validation": "results/tables/validation.csv",
@@ -47,35 +47,16 @@ wildcard_constraints:
     figure_key="|".join(STUDY_FIGURE_KEYS) or "none",
 
 
-rule variant_metrics:
-    input:
-        vehicle=lambda w: PLAN.variants[w.variant].vehicle_file,
-        solver=SOLVER_SOURCES,
-        code=REPORT_PACKAGE,
-    output:
-        metrics="results/metrics/{variant}.json",
-    params:
-        job=lambda w: PLAN.variants[w.variant].solve_job(),
-        plan=lambda w: _rp.job_plan(REPORT_PLAN, [w.variant]),
-    conda:
-        ENV
-    log:
-        "results/logs/variant_metrics/{variant}.log",
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=10,
-    script:
-        "../scripts/variant_metrics.py"
-
-
 rule metrics_table:
+    # One job for every variant: they are solved as one batch (report/metrics_table.py).
     input:
-        metrics=METRIC_FILES,
+        vehicles=METRIC_VEHICLE_FILES,
+        solver=SOLVER_SOURCES,
         code=REPORT_PACKAGE,
     output:
         table="results/tables/metrics.csv",
     params:
+        jobs=lambda w: {v: PLAN.variants[v].solve_job() for v in REPORT_PLAN["metric_variants"]},
         plan=lambda w: _rp.job_plan(REPORT_PLAN, []),
     conda:
         ENV
@@ -83,8 +64,8 @@ rule metrics_table:
         "results/logs/metrics_table.log",
     threads: 1
     resources:
-        mem_mb=500,
-        runtime=5,
+        mem_mb=1000,
+        runtime=10,
     script:
         "../scripts/metrics_table.py"
 

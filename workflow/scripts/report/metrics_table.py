@@ -1,31 +1,44 @@
 """The dashboard and tornado metrics (solver.metrics) of the plan's variants.
 
-One job per variant writes results/metrics/<variant>.json, so a new vehicle adds one job; the
-table job gathers them into results/tables/metrics.csv (long format: variant, quantity,
-corner, radius_m, value, unit, valid; value blank when not valid).
+One job solves every variant's metrics and writes results/tables/metrics.csv (long format:
+variant, quantity, corner, radius_m, value, unit, valid; value blank when not valid). Variants
+under the same model options are solved as one batch (solver.metrics.fleet_metrics): the 29
+variants of the default config take about 0.2 s together, where one job per variant spent
+about 0.5 s each on its own start-up. A batch gives each vehicle the bits it gets alone (every
+state is solved independently), so adding a vehicle changes no other vehicle's row.
 """
 
 from __future__ import annotations
 
-from pathlib import Path
-
-from solver.io import read_json, write_json
-
 from . import data
 
 COLUMNS = ["variant", "quantity", "corner", "radius_m", "value", "unit", "valid"]
+OPTION_KEYS = ("bank_deg", "geometry", "equations")
 
 
-def variant_metrics(job: dict, corners: list[dict], line_radius_m: float,
-                    gradient_radius_m: float) -> list[dict]:
+def variants_metrics(jobs: dict, corners: list[dict], line_radius_m: float,
+                     gradient_radius_m: float) -> dict[str, list[dict]]:
+    """{variant: its metric records} for the solve jobs `jobs` ({variant: solve job})."""
     from solver import load_vehicle
-    from solver.metrics import vehicle_metrics
+    from solver.metrics import fleet_metrics
     from solver.variants import build_variant
 
-    vehicle = build_variant(load_vehicle(job["vehicle_file"]), job["spec"])
-    return vehicle_metrics(vehicle, corners=corners, line_radius_m=line_radius_m,
-                           gradient_radius_m=gradient_radius_m, bank_deg=job["bank_deg"],
-                           geometry=job["geometry"], equations=job["equations"])
+    groups: dict[tuple, list[str]] = {}
+    for vid, job in jobs.items():
+        groups.setdefault(tuple(job[k] for k in OPTION_KEYS), []).append(vid)
+    loaded, out = {}, {}
+    for key, vids in groups.items():
+        vehicles = []
+        for vid in vids:
+            path = jobs[vid]["vehicle_file"]
+            if path not in loaded:
+                loaded[path] = load_vehicle(path)
+            vehicles.append(build_variant(loaded[path], jobs[vid]["spec"]))
+        records = fleet_metrics(vehicles, corners=corners, line_radius_m=line_radius_m,
+                                gradient_radius_m=gradient_radius_m,
+                                **dict(zip(OPTION_KEYS, key, strict=True)))
+        out.update(zip(vids, records, strict=True))
+    return {vid: out[vid] for vid in jobs}
 
 
 def metric_table_index(rows: list[dict]) -> dict:
@@ -39,17 +52,11 @@ def metric_table_index(rows: list[dict]) -> dict:
     return out
 
 
-def main_variant(inputs, outputs, params) -> None:
+def main(inputs, outputs, params) -> str:
+    """inputs: vehicles, solver, code; outputs: table; params: jobs, plan."""
     plan = params.plan
-    rows = variant_metrics(params.job, plan["reference_corners"], plan["line_radius_m"],
-                           plan["gradient_radius_m"])
-    write_json(outputs.metrics, rows, indent=1)
-
-
-def main_table(inputs, outputs, params) -> None:
-    rows = []
-    for path in sorted(inputs.metrics):
-        vid = Path(path).stem
-        for m in read_json(path):
-            rows.append({"variant": vid, **m})
+    metrics = variants_metrics(params.jobs, plan["reference_corners"], plan["line_radius_m"],
+                               plan["gradient_radius_m"])
+    rows = [{"variant": vid, **m} for vid in sorted(metrics) for m in metrics[vid]]
     data.write_records(outputs.table, COLUMNS, rows)
+    return f"{len(metrics)} variants, {len(rows)} metrics"
