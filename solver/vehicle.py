@@ -6,9 +6,9 @@ import logging
 import math
 import re
 from dataclasses import dataclass, field, replace
+from functools import lru_cache
 from pathlib import Path
 
-import jsonschema
 import numpy as np
 import yaml
 
@@ -17,6 +17,7 @@ from .errors import InputError
 from .estimates import estimate_note, fill_estimates
 from .geometry import axis_offset_of_q
 from .io import decode_utf8
+from .schema_subset import accepts
 
 LOG = logging.getLogger(__name__)
 LOG.addHandler(logging.NullHandler())   # logged for whoever configures logging, never printed
@@ -149,9 +150,13 @@ def with_q_at_tabled_b_q(vehicle) -> Vehicle:
         "Q at the tabled b_q, off the steering axis (the appendix program's choice)")
 
 
+@lru_cache(maxsize=1)
 def _schema():
+    """The vehicle schema, read once per process (callers only read it). libyaml's loader
+    when PyYAML has it: the pure-Python one took 20 ms of every start-up, twice."""
+    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
     with open(SCHEMA_PATH, encoding="utf-8") as handle:
-        return yaml.safe_load(handle)
+        return yaml.load(handle, Loader=loader)   # noqa: S506 (a safe loader)
 
 
 def _expected(schema, key):
@@ -270,10 +275,14 @@ def vehicle_from_mapping(data, source="<memory>") -> Vehicle:
         if isinstance(value, bool) and key != "accept_triangle_violation":
             raise InputError(f"{source}: key {key!r}: value {value!r} is a boolean; "
                              f"expected {_expected(schema, key)}")
-    validator = jsonschema.Draft202012Validator(schema)
-    errors = sorted(validator.iter_errors(data), key=lambda e: (list(e.path), e.message))
-    if errors:
-        raise InputError(_schema_message(errors[0], source, schema))
+    if not accepts(data, schema):
+        # invalid, or beyond what solver.schema_subset decides: jsonschema has the last word and
+        # gives the message (imported only here: it costs a third of a small map's start-up)
+        import jsonschema
+        validator = jsonschema.Draft202012Validator(schema)
+        errors = sorted(validator.iter_errors(data), key=lambda e: (list(e.path), e.message))
+        if errors:
+            raise InputError(_schema_message(errors[0], source, schema))
     unusual = _check_magnitudes(data, schema, source)
     params = {**TYRE_DEFAULTS, **OTHER_DEFAULTS, **data}
     _check_consistency(params, source)
