@@ -17,7 +17,7 @@ import numpy as np
 from .errors import InputError
 from .geometry import GEOMETRIES
 from .grids import grid_count, grid_values
-from .io import atomic_text, format_columns, header_line
+from .io import atomic_binary, format_columns_utf8, header_line
 from .quasi_steady import AIR_DENSITY_KG_M3
 from .solve import EQUATIONS, Options
 from .states import SCALAR_FIELDS, check_accel, phi10, solve
@@ -139,12 +139,12 @@ def _jsonable(value):
 
 
 def _chunk_csv(vehicle, roll, radius, phi10_deg, options, accel_mps2=0.0):
-    """CSV lines of the states of roll x radius (one chunk of a map)."""
+    """CSV lines (UTF-8) of the states of roll x radius (one chunk of a map)."""
     r2, R2 = np.meshgrid(roll, radius, indexing="ij")
     with np.errstate(all="ignore"):
         table = solve(vehicle, roll_deg=r2, radius_m=R2, phi10_deg=phi10_deg,
                       accel_mps2=accel_mps2, **options).table()
-    return format_columns([table[k] for k in SCALAR_FIELDS])
+    return format_columns_utf8([table[k] for k in SCALAR_FIELDS])
 
 
 def _workers():
@@ -166,8 +166,8 @@ def write_map(out, vehicle, roll, radius, options, chunk_states=CHUNK_STATES, wo
     rows = max(1, chunk_states // radius.size)
     chunks = [roll[start:start + rows] for start in range(0, roll.size, rows)]
     workers = _workers() if workers is None else workers
-    with atomic_text(out) as handle:
-        handle.write(header_line(SCALAR_FIELDS))
+    with atomic_binary(out) as handle:
+        handle.write(header_line(SCALAR_FIELDS).encode("utf-8"))
         if workers <= 1 or len(chunks) < 3:
             for part in chunks:
                 handle.write(_chunk_csv(vehicle, part, radius, f10, options, accel_mps2))

@@ -117,11 +117,20 @@ def body_momentum(axes, J, tb):
     return tuple(axes[0][i] * jw[0] + axes[1][i] * jw[1] + axes[2][i] * jw[2] for i in range(3))
 
 
-def front_momentum(geom, pl, c):
-    """Front body and front wheel spin angular momenta per unit psi_n (component tuples)."""
-    body = body_momentum(geom.front_axes, c["J_f"], pl.tan_bank)
+def front_momentum(geom, pl, c, body=None):
+    """Front body and front wheel spin angular momenta per unit psi_n (component tuples);
+    `body` is the front body's, when already known (body_momenta)."""
+    if body is None:
+        body = body_momentum(geom.front_axes, c["J_f"], pl.tan_bank)
     spin = tuple(c["I_wf"] * pl.spin_f * a for a in geom.front_axes[1])
     return body, spin
+
+
+def body_momenta(geom, c, tan_bank):
+    """(rear body, front body) angular momenta per unit psi_n: they depend on the configuration
+    only, so a caller evaluating several slips on one geometry computes them once."""
+    return (body_momentum(geom.rear_axes, c["J_r"], tan_bank),
+            body_momentum(geom.front_axes, c["J_f"], tan_bank))
 
 
 def wheel_moment_coefficients(slip, camber, tyre):
@@ -140,7 +149,7 @@ class Balance:
     aero: tuple = None  # (force per unit psi_n^2 at A, drag and lift magnitudes per unit)
 
 
-def balance(c, geom, pl, phi, lam_f, lam_r, accel=None, air_density=None):
+def balance(c, geom, pl, phi, lam_f, lam_r, accel=None, air_density=None, momenta=None):
     """A y = b: three forces (3.27)-(3.29) and three moments about C (3.31)-(3.33).
 
     Columns: N_f (with S_f = mu_f N_f and the moments M_yf, M_Tz), N_r, F_f, F_r, S_r and
@@ -148,6 +157,7 @@ def balance(c, geom, pl, phi, lam_f, lam_r, accel=None, air_density=None):
     leaves the moment columns of the tyre forces in the short closed forms below.
     `accel` (a_x per row) and the air (when the vehicle has it, at `air_density`) add the
     terms of solver.quasi_steady; without them the coefficients are exactly the thesis's.
+    `momenta` is body_momenta(geom, c, pl.tan_bank), when already known.
     """
     tf, tr = c["tyre_f"], c["tyre_r"]
     my_f, mzF_f, mzN_f = wheel_moment_coefficients(lam_f, geom.beta, tf)
@@ -159,8 +169,8 @@ def balance(c, geom, pl, phi, lam_f, lam_r, accel=None, air_density=None):
     tb = pl.tan_bank
     a_r, a_f = _centripetal(tb, pl.r_gr), _centripetal(tb, pl.r_gf)
     acc = tuple(m_r * a + m_f * b for a, b in zip(a_r, a_f, strict=True))
-    front_body, front_spin = front_momentum(geom, pl, c)
-    rear_body = body_momentum(geom.rear_axes, c["J_r"], tb)
+    rear_body, front_body = body_momenta(geom, c, tb) if momenta is None else momenta
+    front_body, front_spin = front_momentum(geom, pl, c, front_body)
     momentum = tuple(rear_body[i] + front_body[i] + front_spin[i]
                      + c["I_wr"] * pl.spin_r * geom.rear_axes[1][i] for i in range(3))
     linear = _cross(pl.r_gr, tuple(m_r * a for a in a_r))

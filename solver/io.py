@@ -17,7 +17,6 @@ import io
 import json
 import math
 import os
-import tempfile
 from collections.abc import Iterable, Mapping, Sequence
 from contextlib import contextmanager
 from pathlib import Path
@@ -80,18 +79,22 @@ def format_columns(columns: Sequence, digits: int = MAP_DIGITS) -> str:
     the NUL bytes are dropped. Text containing a NUL byte, and more than FAST_DIGITS digits,
     take the cell-by-cell rule instead, which gives the same text
     (tests/test_speed_format.py)."""
+    return format_columns_utf8(columns, digits).decode("utf-8")
+
+
+def format_columns_utf8(columns: Sequence, digits: int = MAP_DIGITS) -> bytes:
+    """format_columns as UTF-8 bytes (what a binary handle writes without encoding again)."""
     arrays = [np.asarray(c) for c in columns]
     n = len(arrays[0]) if arrays else 0
     if n == 0 or not 1 <= digits <= FAST_DIGITS:
-        return _format_columns_by_cell(arrays, digits)
+        return _format_columns_by_cell(arrays, digits).encode("utf-8")
     blocks = []
     for i, arr in enumerate(arrays):
         block = _column_bytes(arr, digits)
         if block is None:
-            return _format_columns_by_cell(arrays, digits)
+            return _format_columns_by_cell(arrays, digits).encode("utf-8")
         blocks += [block, np.full((n, 1), ord("\n" if i == len(arrays) - 1 else ","), np.uint8)]
-    joined = np.concatenate(blocks, axis=1)
-    return joined.tobytes().translate(None, b"\x00").decode("utf-8")
+    return np.concatenate(blocks, axis=1).tobytes().translate(None, b"\x00")
 
 
 def _format_columns_by_cell(arrays, digits):
@@ -287,6 +290,8 @@ def _atomic(path, mode: str, **open_args):
     """
     path = Path(path)
     folder = path.parent if str(path.parent) else Path(".")
+    import tempfile  # here: it imports shutil, random, ... (ms of every start-up)
+
     handle, tmp = tempfile.mkstemp(dir=folder, prefix=f".{path.name}.", suffix=".tmp")
     try:
         os.fchmod(handle, 0o666 & ~_umask())
@@ -301,6 +306,11 @@ def _atomic(path, mode: str, **open_args):
 def atomic_text(path):
     """A UTF-8 text handle (newlines as written) that replaces `path` when the block ends."""
     return _atomic(path, "w", encoding="utf-8", newline="")
+
+
+def atomic_binary(path):
+    """A binary handle that replaces `path` when the block ends."""
+    return _atomic(path, "wb")
 
 
 def write_text(path, text: str) -> None:

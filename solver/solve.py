@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .batch import kernel_constants
-from .equilibrium import TORQUE_PARTS, G, balance, place, solve_balance
+from .equilibrium import TORQUE_PARTS, G, balance, body_momenta, place, solve_balance
 from .geometry import GEOMETRIES, Geometry, placement, steer_from_kinematic
 from .quasi_steady import AIR_DENSITY_KG_M3, with_brake_split
 from .tyre import cornering_stiffness, magic_formula, peak_force
@@ -87,6 +87,8 @@ class _Problem:
 
     def __init__(self, constants, options, mode, fixed):
         self.c, self.options, self.mode, self.fixed = constants, options, mode, fixed
+        self._per_row_c = None     # whether some constants are per-row arrays (found once)
+        self._momenta = (None, None)   # (geometry, its body momenta): the last one computed
         # leading unknowns that move the configuration (the rest leave the geometry as is)
         self.n_geometric = {"roll_radius": 1, "roll_steer": 0, "speed_radius": 2}[mode]
         if "phi" in fixed and "trig_phi" not in fixed:
@@ -97,7 +99,12 @@ class _Problem:
 
     def take(self, rows):
         """The same problem for some of its rows (an index array)."""
-        return _Problem(_take(self.c, rows), self.options, self.mode, _take(self.fixed, rows))
+        if self._per_row_c is None:
+            self._per_row_c = _has_rows(self.c)
+        c = _take(self.c, rows) if self._per_row_c else self.c   # one vehicle: all scalars
+        taken = _Problem(c, self.options, self.mode, _take(self.fixed, rows))
+        taken._per_row_c = self._per_row_c
+        return taken
 
     def unpack(self, x):
         f = self.fixed
@@ -144,7 +151,10 @@ class _Problem:
         slf, clf, slr, clr = np.sin(lam_f), np.cos(lam_f), np.sin(lam_r), np.cos(lam_r)
         pl = place(geom, radius, slr, clr, options.bank)
         accel = self.fixed.get("accel")
-        bal = balance(c, geom, pl, phi, lam_f, lam_r, accel, options.air_density)
+        if self._momenta[0] is not geom:     # slips moved on the same geometry: reuse them
+            self._momenta = (geom, body_momenta(geom, c, pl.tan_bank))
+        bal = balance(c, geom, pl, phi, lam_f, lam_r, accel, options.air_density,
+                      self._momenta[1])
         y = solve_balance(bal)
         N_f, N_r, F_f, F_r, S_r, s = y
         S_f = c["mu_f"] * N_f
@@ -201,6 +211,24 @@ def _take(mapping, rows):
     return {k: pick(v) for k, v in mapping.items()}
 
 
+def _has_rows(value):
+    """Whether a constant (or a dict or tuple of them) holds an array."""
+    if isinstance(value, dict):
+        return any(_has_rows(v) for v in value.values())
+    if isinstance(value, tuple):
+        return any(_has_rows(v) for v in value)
+    return bool(np.ndim(value))
+
+
+def _row_max(a):
+    """np.max(a, axis=1) column by column (the same values, NaN included: a reduction over
+    a short last axis is several times slower in numpy)."""
+    out = a[:, 0].copy()
+    for j in range(1, a.shape[1]):
+        np.maximum(out, a[:, j], out=out)
+    return out
+
+
 def _solve_small(J, r):
     """Solve J dx = r for stacked m x m systems; singular or non-finite J gives dx = -r."""
     m = J.shape[-1]
@@ -247,7 +275,7 @@ def _newton(problem, x0, tol, max_iter):
     prob = problem
     xa = x.copy()
     r, geom = prob.evaluate(xa)
-    norm = np.max(np.abs(r), axis=1)
+    norm = _row_max(np.abs(r))
     J = _fd_jacobian(prob, xa, r, geom)
     fresh = np.zeros(n, bool)          # needs a new finite-difference Jacobian
     was_fresh = np.ones(n, bool)       # the Jacobian of this iteration is a fresh one
@@ -276,14 +304,17 @@ def _newton(problem, x0, tol, max_iter):
             was_fresh = fresh.copy()
             fresh[:] = False
         dx = -_solve_small(J, np.nan_to_num(r))
-        dx /= np.maximum(np.max(np.abs(dx) / step_limit, axis=1), 1.0)[:, None]
+        dx /= np.maximum(_row_max(np.abs(dx) / step_limit), 1.0)[:, None]
         dx[~alive] = 0.0
         # backtracking: the full step for every row, then halves for those that need them
         new_x, new_r, new_norm = xa + dx, r.copy(), norm.copy()
         rt = prob.evaluate(new_x)[0]
-        nt = np.max(np.abs(rt), axis=1)
+        nt = _row_max(np.abs(rt))
         ok = alive & np.isfinite(nt) & (nt < norm)
-        new_r[ok], new_norm[ok] = rt[ok], nt[ok]
+        if ok.all():
+            new_r, new_norm = rt, nt
+        else:
+            new_r[ok], new_norm[ok] = rt[ok], nt[ok]
         pending = np.flatnonzero(alive & ~ok)
         new_x[pending] = xa[pending]
         t = 1.0
@@ -293,7 +324,7 @@ def _newton(problem, x0, tol, max_iter):
             t *= 0.5
             trial = xa[pending] + t * dx[pending]
             rt = prob.take(pending).evaluate(trial)[0]
-            nt = np.max(np.abs(rt), axis=1)
+            nt = _row_max(np.abs(rt))
             ok = np.isfinite(nt) & (nt < norm[pending])
             accepted = pending[ok]
             new_x[accepted], new_r[accepted], new_norm[accepted] = trial[ok], rt[ok], nt[ok]
@@ -305,7 +336,10 @@ def _newton(problem, x0, tol, max_iter):
         denom = np.einsum("ij,ij->i", ds, ds)
         with np.errstate(divide="ignore", invalid="ignore"):
             update = (dr - np.einsum("ijk,ik->ij", J, ds)) / denom[:, None]
-        J[moved] += update[moved][:, :, None] * ds[moved][:, None, :]
+        if moved.all():
+            J += update[:, :, None] * ds[:, None, :]
+        else:
+            J[moved] += update[moved][:, :, None] * ds[moved][:, None, :]
         fresh[pending] = True
         new_norm[pending[was_fresh[pending]]] = np.nan   # failed with a fresh Jacobian: stop
         was_fresh[:] = False
