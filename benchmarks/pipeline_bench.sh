@@ -3,7 +3,8 @@
 #   - dry run from clean (the DAG build before the first job),
 #   - the full default pipeline from clean,
 #   - the rerun after adding one vehicle,
-#   - a no-op dry run (`snakemake -n` with nothing to do).
+#   - a no-op dry run (`snakemake -n` with nothing to do),
+#   - the full run from clean of this tree with the base's studies only (the same work).
 # Each figure is printed with its ratio to the base (BASE_REF, default the commit before the
 # speed work of issue 10). Targets (issue 10): from clean <= 0.5x, one vehicle <= 0.6x, no-op
 # dry run <= 3 s. Both run in temporary copies, so results/ and reports/ here are left alone.
@@ -50,6 +51,25 @@ for tree in "${trees[@]}"; do
     timed "$tree" "no-op dry run" -n
 done
 
+# The same work as the base: this tree with the studies the base did not have switched off
+# (issue 9's sensitivity and placement, issue 14's aero and accel), from clean.
+mkdir -p "$work/same"
+for item in "${items[@]}"; do
+    [ -e "$repo/$item" ] && cp -rL "$repo/$item" "$work/same/"
+done
+rm -rf "$work/same/reports/report.html" "$work/same/results" "$work/same/.snakemake"
+"$repo/.venv/bin/python" - "$work/same/config/config.yaml" <<'PY'
+import sys
+import yaml
+path = sys.argv[1]
+config = yaml.safe_load(open(path, encoding="utf-8"))
+for name in ("sensitivity", "placement", "aero", "accel"):
+    config.setdefault(name, {})["enabled"] = False
+open(path, "w", encoding="utf-8").write(yaml.safe_dump(config, sort_keys=False))
+PY
+timed same "dry run from clean (DAG)" -n
+timed same "full run from clean" --quiet all
+
 ratio() { awk -v b="$1" -v t="$2" 'BEGIN {if (b + 0 > 0) printf "%.2f", t / b; else print "-"}'; }
 # Wall time is what a user waits; CPU time (user + sys of snakemake and its jobs) is what the
 # run costs, and stays comparable when other processes share the cores.
@@ -65,5 +85,10 @@ for figure in "dry run from clean (DAG)" "full run from clean" "after adding one
     printf '%-28s %5s %8ss %8ss %5sx   %8ss %8ss %5sx\n' "$figure" "${n:-0}" "$b" "$t" \
         "$(ratio "$b" "$t")" "$cb" "$ct" "$(ratio "$cb" "$ct")"
 done
+b="${seconds[base/full run from clean]:-nan}" t="${seconds[same/full run from clean]}"
+cb="${cpu[base/full run from clean]:-nan}" ct="${cpu[same/full run from clean]}"
+printf '%-28s %5s %8ss %8ss %5sx   %8ss %8ss %5sx\n' "  the base's studies only" \
+    "${jobs[same/dry run from clean (DAG)]:-0}" "$b" "$t" "$(ratio "$b" "$t")" "$cb" "$ct" \
+    "$(ratio "$cb" "$ct")"
 echo "load average: $(cut -d' ' -f1-3 /proc/loadavg) (wall figures are only comparable on a quiet machine)"
 echo "targets: from clean <= 0.50x, one vehicle <= 0.60x, no-op dry run <= 3 s"
