@@ -155,7 +155,7 @@ def _float_bytes(x, digits):
     conversion gives. Those near-ties, and magnitudes beyond the table of exact powers, are
     formatted by Python (as format_cell does). The layout is printf's %g: fixed notation for
     -4 <= e < digits, else d.ddde+XX; trailing zeros of the fraction and a bare point dropped.
-    The digits sit in every other slot so that the point can follow any of them.
+    The leading digits sit in every other slot so that the point can follow any of them.
     """
     n, d = x.size, digits
     a = np.abs(x)
@@ -198,13 +198,17 @@ def _float_bytes(x, digits):
     if rest.size:                       # near-ties, magnitudes beyond the powers' table
         texts = [(f"%.{d}g" % (v + 0.0)).encode() for v in x[rest].tolist()]
         cells = _bytes_matrix(np.array(texts, dtype=bytes))
+    point = np.flatnonzero((last_int >= 0) & (keep > last_int + 1))
+    # a slot for the point after each of the first `slots` digits: as many as some row needs
+    slots = int(last_int[point].max()) + 1 if point.size else 0
     head = 6 if small.size else 1
-    width = max(head + 2 * d + (5 if expo.size else 0), 4,
+    body = d + slots
+    width = max(head + body + (5 if expo.size else 0), 4,
                 0 if cells is None else cells.shape[1])
     out = np.zeros((n, width), np.uint8)
     out[:, 0] = np.where(x < 0, ord("-"), 0)
-    out[:, head:head + 2 * d:2] = digit
-    point = np.flatnonzero((last_int >= 0) & (keep > last_int + 1))
+    out[:, head:head + 2 * slots:2] = digit[:, :slots]
+    out[:, head + 2 * slots:head + body] = digit[:, slots:]
     out.reshape(-1)[point * width + head + 2 * last_int[point] + 1] = ord(".")
     if small.size:
         zeros = -e[small] - 1                              # zeros between the point and digits
@@ -213,7 +217,7 @@ def _float_bytes(x, digits):
             out[small, 3 + k] = np.where(zeros > k, ord("0"), 0)
     if expo.size:
         mag = np.abs(e[expo])
-        tail = head + 2 * d
+        tail = head + body
         out[expo, tail] = ord("e")
         out[expo, tail + 1] = np.where(e[expo] < 0, ord("-"), ord("+"))
         out[expo, tail + 2] = np.where(mag >= 100, 48 + mag // 100 % 10, 0)

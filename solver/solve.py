@@ -89,6 +89,7 @@ class _Problem:
         self.c, self.options, self.mode, self.fixed = constants, options, mode, fixed
         self._per_row_c = None     # whether some constants are per-row arrays (found once)
         self._momenta = (None, None)   # (geometry, its body momenta): the last one computed
+        self.last_trig = None          # slip_trig of the last evaluated x
         # leading unknowns that move the configuration (the rest leave the geometry as is)
         self.n_geometric = {"roll_radius": 1, "roll_steer": 0, "speed_radius": 2}[mode]
         if "phi" in fixed and "trig_phi" not in fixed:
@@ -142,13 +143,22 @@ class _Problem:
             out[:, 0] = steer_from_kinematic(st["phi"], Delta, eps)
         return out
 
-    def evaluate(self, x, geom=None, full=False):
-        """Residuals (n, m) and, if `full`, the state they imply (reusing `geom` when given)."""
+    def slip_trig(self, x):
+        """(sin, cos) of lambda_f and of lambda_r at x."""
+        lam_f, lam_r = self.unpack(x)[3:]
+        return np.sin(lam_f), np.cos(lam_f), np.sin(lam_r), np.cos(lam_r)
+
+    def evaluate(self, x, geom=None, full=False, trig=None):
+        """Residuals (n, m) and, if `full`, the state they imply (reusing `geom` when given;
+        `trig`: slip_trig(x), when known). Keeps slip_trig(x) as `last_trig`."""
         c, options = self.c, self.options
         phi, delta, radius, lam_f, lam_r = self.unpack(x)
         if geom is None:
             geom = self.geometry(x)
-        slf, clf, slr, clr = np.sin(lam_f), np.cos(lam_f), np.sin(lam_r), np.cos(lam_r)
+        if trig is None:
+            trig = np.sin(lam_f), np.cos(lam_f), np.sin(lam_r), np.cos(lam_r)
+        self.last_trig = trig
+        slf, clf, slr, clr = trig
         pl = place(geom, radius, slr, clr, options.bank)
         accel = self.fixed.get("accel")
         if self._momenta[0] is not geom:     # slips moved on the same geometry: reuse them
@@ -276,7 +286,7 @@ def _newton(problem, x0, tol, max_iter):
     xa = x.copy()
     r, geom = prob.evaluate(xa)
     norm = _row_max(np.abs(r))
-    J = _fd_jacobian(prob, xa, r, geom)
+    J = _fd_jacobian(prob, xa, r, geom, trig=prob.last_trig)
     fresh = np.zeros(n, bool)          # needs a new finite-difference Jacobian
     was_fresh = np.ones(n, bool)       # the Jacobian of this iteration is a fresh one
     alive = np.ones(n, bool)
@@ -348,14 +358,24 @@ def _newton(problem, x0, tol, max_iter):
     return x, converged, iterations
 
 
-def _fd_jacobian(problem, xa, r, geom, h=1e-7):
+def _fd_jacobian(problem, xa, r, geom, h=1e-7, trig=None):
+    """Forward differences at xa (residuals r, geometry geom or None, trig = slip_trig(xa) or
+    None). A column moves one unknown, so the other slip's sine and cosine (the slips are the
+    last two unknowns) and, for the slips, the geometry are reused."""
     m = xa.shape[1]
     J = np.empty((xa.shape[0], m, m))
+    sf, cf, sr, cr = problem.slip_trig(xa) if trig is None else trig
     for j in range(m):
         xp = xa.copy()
         xp[:, j] += h
         reuse = geom if j >= problem.n_geometric else None
-        J[:, :, j] = (problem.evaluate(xp, reuse)[0] - r) / h
+        if j == m - 2:
+            trig = (np.sin(xp[:, j]), np.cos(xp[:, j]), sr, cr)
+        elif j == m - 1:
+            trig = (sf, cf, np.sin(xp[:, j]), np.cos(xp[:, j]))
+        else:
+            trig = (sf, cf, sr, cr)
+        J[:, :, j] = (problem.evaluate(xp, reuse, trig=trig)[0] - r) / h
     return J
 
 
