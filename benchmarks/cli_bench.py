@@ -3,6 +3,7 @@
 For this tree and for a copy of the base commit (BASE_REF, default the commit before the speed
 work of issue 10) it times, as a user would run them (start-up included):
   - `state grand_king --roll 15 --radius 30` (best of 5),
+  - this tree's start-up (`import solver.cli`) from source and from bytecode,
   - `map grand_king` on 61 x 60 and on 121 x 120 (best of 3; CSV writing included),
   - a 1000 x 1000 map (1M states): wall time and peak RSS of its largest process (the CLI
     solves a large map in up to 4 processes; skip with LARGE=0),
@@ -58,6 +59,25 @@ def best(tree, args, repeats):
     return min(r[0] for r in runs), max(r[1] for r in runs), min(r[2] for r in runs)
 
 
+def start_up(tmp: Path) -> tuple[float, float]:
+    """Wall time of `import solver.cli` (best of 5): the project's modules compiled from source
+    at every start, as with PYTHONDONTWRITEBYTECODE=1 (the project's environment), and read
+    from bytecode written beforehand into a scratch PYTHONPYCACHEPREFIX."""
+    code = ["-c", "import time; t = time.perf_counter(); import solver.cli; "
+            "print(time.perf_counter() - t)"]
+
+    def timed(env):
+        return min(float(subprocess.run([sys.executable, *code], cwd=REPO, env=env,
+                                        check=True, capture_output=True, text=True).stdout)
+                   for _ in range(5))
+
+    source = timed({**os.environ, "PYTHONDONTWRITEBYTECODE": "1"})
+    cached = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+    cached["PYTHONPYCACHEPREFIX"] = str(tmp / "pycache")
+    timed(cached)                                    # writes the bytecode
+    return source, timed(cached)
+
+
 def main() -> None:
     large = os.environ.get("LARGE", "1") != "0"
     with tempfile.TemporaryDirectory(prefix="cli-bench.") as tmp:
@@ -78,6 +98,10 @@ def main() -> None:
         state = ["state", "grand_king", "--roll", "15", "--radius", "30", *options]
         show("state (wall, best of 5)", "s", {k: best(t, state, 5)[0] for k, t in trees.items()})
         print(f"load average: {' '.join(Path('/proc/loadavg').read_text().split()[:3])}")
+        source, cached = start_up(tmp)
+        print(f"start-up of this tree, `import solver.cli` (numpy included): {source:.3f} s "
+              f"with its modules compiled from source (PYTHONDONTWRITEBYTECODE=1, as here), "
+              f"{cached:.3f} s from bytecode")
         for label, (roll, radius) in GRIDS.items():
             if label.startswith("1000") and not large:
                 continue

@@ -118,9 +118,12 @@ def _children_cpu():
 
 
 def _state_cli():
+    # run in the measured tree: `-m` puts the working folder first on sys.path, so from ROOT
+    # the live base's figure would be this tree's (the base tree has config/ too)
     env = {**os.environ, "PYTHONPATH": sys.path[0]}
     subprocess.run([sys.executable, "-m", "solver", "state", "grand_king", "--roll", "15",
-                    "--radius", "30"], check=True, capture_output=True, cwd=ROOT, env=env)
+                    "--radius", "30"], check=True, capture_output=True, cwd=sys.path[0],
+                   env=env)
 
 
 def one_by_one(count=400):
