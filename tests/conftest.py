@@ -18,8 +18,10 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[1]
 TINY = "config/test/tiny.yaml"
-# The pipeline's own outputs (the report is tested by the report's tests).
-TARGETS = ["results/manifest.json", "results/tables/validation.csv"]
+# The pipeline's own outputs (the report is tested by the report's tests): together they need
+# every variant's map (validation.csv reads only the vehicles the thesis names).
+TARGETS = ["results/manifest.json", "results/tables/comparison.csv",
+           "results/tables/validation.csv"]
 COPY = ["Snakefile", "workflow", "config", "solver", "profiles", "reports", "matplotlibrc"]
 IGNORE = shutil.ignore_patterns("__pycache__", "*.pyc", "report.html", ".snakemake", "results")
 IN_CI = os.environ.get("CI", "").lower() in ("true", "1", "yes")

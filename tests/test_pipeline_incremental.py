@@ -42,8 +42,10 @@ def test_adding_a_vehicle_reruns_only_its_jobs(tiny_copy):
     jobs = planned(tiny_copy)
     assert solves(jobs) == {"newbike", "newbike-empty"}
     assert jobs - {"solve_variant:newbike", "solve_variant:newbike-empty"} <= {
-        "comparison_table", "validation_table", "manifest"}
+        "comparison_table", "manifest"}
     assert "comparison_table" in jobs
+    # the thesis does not name the new vehicle: validation.csv (and its figures) stay as they are
+    assert "validation_table" not in jobs
 
 
 def test_editing_one_vehicle_reruns_only_that_vehicle(tiny_copy):

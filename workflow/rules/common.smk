@@ -67,5 +67,5 @@ def study_inputs(name, kind):
     return variant_outputs(PLAN.study_ids(name), [kind])
 
 
-def validation_region_variants():
-    return PLAN.validation_region_variants()
+# what validation.csv reads, cut to the vehicles the thesis names (workflow/lib/plan.py)
+VALIDATION = PLAN.validation_sources(_plan.thesis_values(ROOT))

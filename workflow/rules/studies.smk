@@ -94,16 +94,22 @@ rule posture_table:
 
 
 rule validation_table:
+    # The comparison rows the thesis names are solved here from their own maps and lines, not
+    # read from comparison.csv, so that adding a vehicle reruns neither this nor its figures.
     input:
-        tables=list(STUDY_TABLES.values()),
-        regions=variant_outputs(sorted(set(validation_region_variants().values())), ["regions"]),
-        thesis="workflow/resources/thesis_values.yaml",
-        lib=LIB,
+        tables=[t for k, t in STUDY_TABLES.items() if k != "comparison"],
+        regions=variant_outputs(sorted(set(VALIDATION["regions"].values())), ["regions"]),
+        comparison_maps=variant_outputs([r["id"] for r in VALIDATION["comparison"]], ["map"]),
+        comparison_lines=variant_outputs([r["id"] for r in VALIDATION["comparison"]], ["lines"]),
+        thesis=_plan.THESIS_VALUES,
+        lib=LIB + ["workflow/scripts/study_tables.py"],
     output:
         table="results/tables/validation.csv",
     params:
-        regions=validation_region_variants(),
-        tables=STUDY_TABLES,
+        regions=VALIDATION["regions"],
+        tables={k: t for k, t in STUDY_TABLES.items() if k != "comparison"},
+        comparison={"rows": VALIDATION["comparison"], "radii": config["comparison_radii_m"],
+                    "line_radii": config["line_radii_m"]} if "comparison" in STUDIES else None,
     conda:
         ENV
     log:

@@ -125,9 +125,28 @@ def build_rows(thesis: dict, tables: dict[str, list[dict]],
     return rows
 
 
+def comparison_rows(comparison: dict, maps, lines) -> list[dict]:
+    """The vehicle-comparison rows of the variants the thesis names, by the comparison table's
+    own builder (study_tables.comparison) from their maps and lines: the same values as
+    comparison.csv, at full precision."""
+    from types import SimpleNamespace
+
+    import study_tables
+    import studylib
+
+    ids = [r["id"] for r in comparison["rows"]]
+    cols, rows, _ = study_tables.comparison(
+        {"rows": comparison["rows"]}, studylib.load(ids, maps, lines),
+        SimpleNamespace(radii=comparison["radii"], line_radii=comparison["line_radii"]), None)
+    return [dict(zip(cols, row, strict=True)) for row in rows]
+
+
 def main(inputs, outputs, params) -> str:
     thesis = yaml.safe_load(Path(inputs.thesis).read_text(encoding="utf-8"))
     tables = {name: read_table(path) for name, path in params.tables.items()}
+    if params.comparison is not None:
+        tables["comparison"] = comparison_rows(params.comparison, inputs.comparison_maps,
+                                               inputs.comparison_lines)
     files = {Path(p).name: p for p in inputs.regions}
     regions = {key: (vid, read_table(files[f"regions_{vid}.csv"]))
                for key, vid in params.regions.items()}
