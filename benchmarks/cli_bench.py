@@ -61,8 +61,9 @@ def best(tree, args, repeats):
 
 def start_up(tmp: Path) -> tuple[float, float]:
     """Wall time of `import solver.cli` (best of 5): the project's modules compiled from source
-    at every start, as with PYTHONDONTWRITEBYTECODE=1 (the project's environment), and read
-    from bytecode written beforehand into a scratch PYTHONPYCACHEPREFIX."""
+    at every start, as with PYTHONDONTWRITEBYTECODE=1 (the project's environment) and no
+    __pycache__ in the tree (that variable stops Python writing bytecode, not reading it), and
+    read from bytecode written beforehand into a scratch PYTHONPYCACHEPREFIX."""
     code = ["-c", "import time; t = time.perf_counter(); import solver.cli; "
             "print(time.perf_counter() - t)"]
 

@@ -224,11 +224,13 @@ def metric_records(values: dict, i: int, corners=REFERENCE_CORNERS, line_radius_
 def vehicle_metrics(vehicle, *, corners=REFERENCE_CORNERS, line_radius_m=50.0,
                     gradient_radius_m=30.0, gradient_roll_deg=15.0, gradient_step_deg=1.0,
                     **options) -> list[dict]:
-    """The dashboard metrics of one vehicle under `options` (those `solve()` accepts)."""
-    return fleet_metrics([vehicle], corners=corners, line_radius_m=line_radius_m,
-                         gradient_radius_m=gradient_radius_m,
-                         gradient_roll_deg=gradient_roll_deg,
-                         gradient_step_deg=gradient_step_deg, **options)[0]
+    """The dashboard metrics of one vehicle under `options` (those `solve()` accepts); of
+    sample 0 for a VehicleBatch."""
+    values = batch_metrics(vehicle, corners=corners, line_radius_m=line_radius_m,
+                           gradient_radius_m=gradient_radius_m,
+                           gradient_roll_deg=gradient_roll_deg,
+                           gradient_step_deg=gradient_step_deg, **options)
+    return metric_records(values, 0, corners, line_radius_m, gradient_radius_m)
 
 
 def fleet_metrics(vehicles, *, corners=REFERENCE_CORNERS, line_radius_m=50.0,

@@ -38,7 +38,8 @@ def _keep_freed_heap():
     (and gives arrays of 128 kB or more their own mmap), so the next evaluation page-faults the
     same memory in again: about 40 % of an evaluation of 3,660 states was spent so. Raising
     both thresholds (process-wide, glibc only, and not where the user set them through the
-    MALLOC_*_ variables) keeps at most HEAP_TRIM_BYTES of freed memory in the process; the
+    MALLOC_*_ variables) lets up to HEAP_TRIM_BYTES of free memory stay at the top of the heap
+    (free memory below it is kept or not as glibc's fragmentation decides, as before); the
     results do not change, only where the memory comes from.
     """
     if any(os.environ.get(k) for k in ("MALLOC_TRIM_THRESHOLD_", "MALLOC_MMAP_THRESHOLD_",

@@ -57,8 +57,11 @@ def test_added_vehicle_appears_in_the_report(tiny_report, tmp_path):
 
 
 def test_snakemake_report_works(tiny_report, tmp_path):
+    # in a copy: `--report` writes a Snakemake log into its folder, and tiny_report is shared
+    run = tmp_path / "run"
+    shutil.copytree(tiny_report, run, symlinks=False)
     out = tmp_path / "snakemake-report.zip"
-    proc = snakemake(tiny_report, "--report", str(out), targets=REPORT)
+    proc = snakemake(run, "--report", str(out), targets=REPORT)
     assert proc.returncode == 0, proc.stdout + proc.stderr
     assert out.stat().st_size > 0
 

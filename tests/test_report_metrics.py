@@ -104,18 +104,27 @@ def test_one_implementation_for_a_batch_and_for_one_vehicle(gk):
 
 def test_a_fleet_batch_gives_each_vehicle_its_own_bits():
     """metrics.csv solves every variant in one batch (solver.metrics.fleet_metrics): each
-    vehicle's records are exactly those it gets alone, the five vehicles, a body-edited variant
-    and a vehicle with air keys (stacked on its own) included, and nothing depends on order."""
+    vehicle's records are exactly those it gets alone (repr: the sign of a zero included), for
+    the five vehicles, a parameter edit, two rider postures (rear bodies with products of
+    inertia the files do not have) and a vehicle with air keys (stacked on its own), in either
+    order."""
     from solver.metrics import fleet_metrics
+    from solver.variants import build_variant
 
     vdir = Path(__file__).resolve().parents[1] / "config/vehicles"
     fleet = [load_vehicle(p) for p in sorted(vdir.glob("*.yaml"))]
     assert len(fleet) == 5
+    gk = next(v for v in fleet if v.name == "Kymco Grand King 125")
     fleet.append(fleet[0].with_params(p=fleet[0].params["p"] * 1.1, m_f=14.0))
-    fleet.append(fleet[1].with_params(CxA=0.45, CzA=0.08, b_a=0.5, h_a=0.85))
+    for lean_deg in (15.0, -15.0):
+        fleet.append(build_variant(gk, {"kind": "posture", "pitch_deg": 0.0,
+                                        "lean_deg": lean_deg, "hip_x": 0.40, "hip_z": 0.78,
+                                        "moving_fraction": 0.68}))
+    assert fleet[-1].rear.inertia_array[0, 1] != 0       # a leaning rider: I_xy of the rear
+    fleet.append(gk.with_params(CxA=0.45, CzA=0.08, b_a=0.5, h_a=0.85))
     together = fleet_metrics(fleet, geometry="exact")
     backwards = fleet_metrics(fleet[::-1], geometry="exact")[::-1]
     for vehicle, mine, reversed_mine in zip(fleet, together, backwards, strict=True):
         alone = vehicle_metrics(vehicle, geometry="exact")
-        assert mine == alone == reversed_mine, vehicle.name
+        assert repr(mine) == repr(alone) == repr(reversed_mine), vehicle.name
         assert any(r["valid"] for r in alone)
