@@ -385,7 +385,9 @@ def test_jobs_over_their_time_or_memory_fail_with_slurms_reason(limits_run):
                        r"    log: results/logs/solve_variant/gtr.log, (\S+\.log)", text)
     assert failed, text[-5000:]
     slurm_log = Path(failed.group(2)).read_text()
+    # Slurm's reason, from the memory check that killed it. (The later summary line "Exceeded
+    # job memory limit" is not asserted: slurmstepd does not always write it, seen once in four
+    # runs, with the kill line present.)
     assert re.search(r"exceeded memory limit \(\d+ > 62914560\), being killed", slurm_log)
-    assert "Exceeded job memory limit" in slurm_log
     assert not (wd / "results/maps/gtr.csv").exists()
     assert not (wd / "results/over_time.txt").exists()
