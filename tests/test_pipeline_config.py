@@ -185,3 +185,21 @@ def test_snakemake_stops_before_any_job_with_that_line(case, tmp_path):
     assert "Traceback" not in out and 'File "' not in out, out
     assert sorted(p.relative_to(wd) for p in (wd / "results").rglob("*")) == before
     assert sentinel.read_text() == "earlier result\n"
+
+
+def test_validation_reads_only_what_the_thesis_names(tmp_path):
+    """workflow/lib/validation_plan.py: the region maps and comparison rows the thesis's rows
+    name, so that a vehicle it does not name is no input of validation.csv; a lookup by a
+    column the plan cannot match keeps every comparison row."""
+    from workflow.lib.validation_plan import thesis_values, validation_sources
+
+    plan = plan_of(tiny_tree(tmp_path))
+    got = validation_sources(plan, thesis_values(REPO))
+    assert got["regions"] == {"base:grand_king": "grand_king", "camber:bank": "grand_king-bank10"}
+    assert [r["id"] for r in got["comparison"]] == ["grand_king", "gtr"]    # rider "True"
+    every = [r["id"] for r in plan.studies["comparison"]["rows"]]
+    assert "gtr-empty" in every
+    odd = {"scalars": [{"table": "comparison", "where": {"phi10_deg": "24"}}], "regions": []}
+    assert [r["id"] for r in validation_sources(plan, odd)["comparison"]] == every
+    assert validation_sources(plan, {"scalars": [], "regions": []}) == {"regions": {},
+                                                                        "comparison": []}

@@ -89,43 +89,6 @@ class Plan:
         maps = self.config["maps"]
         return (v.geometry, v.equations) == (maps["geometry"], maps["equations"])
 
-    def validation_region_variants(self) -> dict:
-        """The region tables the thesis's region rows can name: each vehicle's base map
-        ('base:<vehicle>'), the banked map ('camber:bank')."""
-        out = {}
-        for vid, v in self.variants.items():
-            if v.spec == {"kind": "base"} and v.bank_deg == 0.0 and self.default_options(v):
-                out.setdefault(f"base:{v.vehicle}", vid)
-        if "camber" in self.studies:
-            out["camber:bank"] = self.studies["camber"]["bank"]
-        return out
-
-    def validation_sources(self, thesis: dict) -> dict:
-        """What validation.csv reads besides the study tables, cut to what the thesis
-        publishes (`thesis`: workflow/resources/thesis_values.yaml), so that a vehicle the
-        thesis does not name adds no input to it: adding one reruns neither the validation
-        nor its three figures.
-
-        regions: {thesis key: variant id} of the region rows' maps; comparison: the rows of
-        the comparison study a published value is looked up in (by variant, vehicle, rider;
-        a value looked up by any other column keeps every row), solved again by the
-        validation job from their own maps and lines instead of read from comparison.csv."""
-        named = {it["variant"] for it in thesis.get("regions", [])}
-        regions = {k: v for k, v in self.validation_region_variants().items() if k in named}
-        rows = self.studies.get("comparison", {"rows": []})["rows"]
-        lookups = [it["where"] for it in (*thesis.get("scalars", []), *thesis.get("effects", []))
-                   if it["table"] == "comparison"]
-
-        def matches(row, where):
-            cells = {"variant": row["id"], "vehicle": row["vehicle"], "rider": row["rider"]}
-            return all(k in cells and str(cells[k]) == str(v) for k, v in where.items())
-
-        if any(set(w) - {"variant", "vehicle", "rider"} for w in lookups):
-            wanted = list(rows)
-        else:
-            wanted = [r for r in rows if any(matches(r, w) for w in lookups)]
-        return {"regions": regions, "comparison": wanted}
-
     @property
     def reproduction_active(self) -> bool:
         """Only with the calibration machine among this run's vehicles."""
@@ -388,15 +351,6 @@ def build_plan(config: dict, vehicles_dir=None, *, config_file="config/config.ya
 
 
 # --------------------------------------------------------------------------- workflow glue
-THESIS_VALUES = "workflow/resources/thesis_values.yaml"   # the published figures, from ROOT
-
-
-def thesis_values(root: Path) -> dict:
-    """The published figures validation.csv compares with (a file of the workflow, not input)."""
-    import yaml
-    return yaml.safe_load((Path(root) / THESIS_VALUES).read_text(encoding="utf-8"))
-
-
 def solver_sources(root: Path) -> list:
     """The solver's files, relative to `root`: a change to any of them reruns every solve."""
     return sorted(str(p.relative_to(root)) for pattern in ("solver/**/*.py", "solver/**/*.yaml")

@@ -12,6 +12,7 @@ if str(ROOT) not in sys.path:
 
 from solver.errors import InputError  # noqa: E402 (needs the path above)
 from workflow.lib import plan as _plan  # noqa: E402
+from workflow.lib import validation_plan as _validation  # noqa: E402
 from workflow.lib.config import config_file_of, follow_the_main_process_config  # noqa: E402
 
 follow_the_main_process_config(workflow, config)  # cluster jobs: see workflow/lib/config.py
@@ -68,4 +69,4 @@ def study_inputs(name, kind):
 
 
 # what validation.csv reads, cut to the vehicles the thesis names (workflow/lib/plan.py)
-VALIDATION = PLAN.validation_sources(_plan.thesis_values(ROOT))
+VALIDATION = _validation.validation_sources(PLAN, _validation.thesis_values(ROOT))

@@ -101,7 +101,7 @@ rule validation_table:
         regions=variant_outputs(sorted(set(VALIDATION["regions"].values())), ["regions"]),
         comparison_maps=variant_outputs([r["id"] for r in VALIDATION["comparison"]], ["map"]),
         comparison_lines=variant_outputs([r["id"] for r in VALIDATION["comparison"]], ["lines"]),
-        thesis=_plan.THESIS_VALUES,
+        thesis=_validation.THESIS_VALUES,
         lib=LIB + ["workflow/scripts/study_tables.py"],
     output:
         table="results/tables/validation.csv",
