@@ -14,8 +14,6 @@ prints the rule's result.
 
 from __future__ import annotations
 
-from scipy.optimize import brentq
-
 from .states import phi10
 
 CALIBRATION_VEHICLE = "grand_king"
@@ -32,6 +30,8 @@ BRENT_XTOL_N = 0.01     # absolute tolerance of the root in N0
 
 def calibrate_nominal_load(vehicle, target_phi10_deg, low=20.0, high=5000.0, **options):
     """N0 (N, front = rear) that makes the vehicle's phi10 equal the target (Brent's method)."""
+    from scipy.optimize import brentq  # here: the workflow's plan reads this module's tables
+
     def mismatch(n0):
         return phi10(vehicle.with_params(N0_f=n0, N0_r=n0), resolution_deg=1e-5,
                      **options) - target_phi10_deg
@@ -69,6 +69,8 @@ THESIS_PHI10 = (
     ("grand_king-C_lambda_r-x0.8", "grand_king",
      {"kind": "perturb", "parameter": "C_lambda_r", "factor": 0.8}, ((21.2, "Table 4-15"),)),
 )
+# the vehicles calibration.csv reads: adding any other vehicle to a run leaves it as it is
+CALIBRATION_VEHICLE_IDS = tuple(sorted({CALIBRATION_VEHICLE, *(v[1] for v in THESIS_PHI10)}))
 CALIBRATION_COLUMNS = ("target_case", "target_source", "target_phi10_deg", "N0_N", "variant",
                        "phi10_deg", "phi10_shift_deg", "thesis_phi10_deg", "thesis_source",
                        "thesis_phi10_alt_deg", "thesis_alt_source")

@@ -21,7 +21,6 @@ generation) works inside a box.
 from __future__ import annotations
 
 import numpy as np
-from scipy.optimize import differential_evolution
 
 from .sensitivity import vehicle_outputs
 from .variants import build_variant
@@ -169,6 +168,8 @@ def optimise(gtr, spec, envelope, share_bounds, seed=0, phi10_resolution_deg=0.0
         low, high = np.array(bounds).T
         inset = 1e-9 * (high - low)
         x0 = np.clip(np.array(x0[:len(bounds)], dtype=float), low + inset, high - inset)
+    from scipy.optimize import differential_evolution  # here: the plan imports this module
+
     res = differential_evolution(negative_phi10, bounds, seed=seed,
                                  popsize=popsize, maxiter=maxiter, tol=1e-6, polish=False,
                                  vectorized=True, updating="deferred", x0=x0)

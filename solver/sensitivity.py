@@ -18,8 +18,10 @@ the handling metrics of solver.metrics, batched (no Python loop over samples).
 from __future__ import annotations
 
 import numpy as np
-from scipy.stats import bootstrap, qmc, sobol_indices
 
+# scipy.stats is imported where it is used, not here: it costs about 0.4 s, and the workflow's
+# plan (TENSOR_SCALES), the report and the figure jobs (OUTPUTS) import this module for its
+# tables only, the plan on every `snakemake` call, a dry run included.
 from .batch import vehicle_batch
 from .metrics import REFERENCE_CORNERS, batch_metrics
 
@@ -31,6 +33,8 @@ def sobol_design(bounds, n, seed):
     One Sobol' sequence of 2d dimensions gives two uncorrelated matrices (as
     scipy.stats.sobol_indices does); AB[i] is A with column i taken from B.
     """
+    from scipy.stats import qmc
+
     bounds = np.asarray(bounds, dtype=float)
     d = bounds.shape[0]
     unit = qmc.Sobol(d=2 * d, scramble=True, seed=seed, bits=64).random(n)
@@ -65,6 +69,8 @@ def split_evaluations(f_rows, n, d):
 
 def _indices(fa, fb, fab):
     """S1 and ST stacked (2, d) for the evaluations of one output."""
+    from scipy.stats import sobol_indices
+
     res = sobol_indices(func={"f_A": fa, "f_B": fb, "f_AB": fab}, n=fa.shape[1])
     return np.stack([np.ravel(res.first_order), np.ravel(res.total_order)])
 
@@ -76,6 +82,8 @@ def sobol_estimate(f_rows, n, d, *, confidence=0.95, n_resamples=200, seed=0):
     ST_high (length d), or, for an output with a non-finite evaluation (an invalid state),
     `estimated: False` and the count of such rows: no index is computed from a partial design.
     """
+    from scipy.stats import bootstrap
+
     f_A, f_B, f_AB = split_evaluations(f_rows, n, d)
     out = []
     for j in range(f_A.shape[0]):
@@ -105,6 +113,8 @@ def sobol_estimate(f_rows, n, d, *, confidence=0.95, n_resamples=200, seed=0):
 def convergence(f_rows, n, d, sizes):
     """Point estimates (S1, ST) from the first n' base samples for each n' in `sizes` (powers
     of two keep the Sobol' prefix balanced): {n': [per-output dict or None]}."""
+    from scipy.stats import sobol_indices
+
     f_A, f_B, f_AB = split_evaluations(f_rows, n, d)
     out = {}
     for size in sizes:

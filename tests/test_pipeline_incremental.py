@@ -89,3 +89,22 @@ def test_editing_table_code_reruns_tables_not_solves(tiny_copy):
     assert solves(jobs) == set()
     assert {"comparison_table", "posture_table", "validation_table",
             "effect_table:perturbation"} <= jobs
+
+
+def test_a_new_vehicle_is_read_by_the_q_placement_not_the_calibration(tiny_copy):
+    # calibration.csv reads the vehicles the thesis prints a phi10 for (its Brent searches are
+    # the slow part); q_placement.csv checks every vehicle's b_q, so a new one is its input
+    src = (tiny_copy / "config/vehicles/gtr.yaml").read_text()
+    touch_later(tiny_copy / "config/test/vehicles/newbike.yaml",
+                src.replace("name: Yamaha GTR FI 125", "name: New Bike"))
+    proc = snakemake(tiny_copy, "-n", "--forceall", targets=[
+        "results/tables/calibration.csv", "results/tables/q_placement.csv"])
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    inputs = {}
+    for block in re.split(r"\n(?=(?:local)?rule \w+:)", proc.stdout):
+        m = re.match(r"(?:local)?rule (\w+):", block.strip())
+        if m:
+            inputs[m.group(1)] = re.search(r"input: (.*)", block).group(1).split(", ")
+    assert "config/test/vehicles/newbike.yaml" in inputs["q_placement_table"]
+    assert "config/test/vehicles/newbike.yaml" not in inputs["calibration_table"]
+    assert "config/test/vehicles/grand_king.yaml" in inputs["calibration_table"]

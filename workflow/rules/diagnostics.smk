@@ -47,16 +47,22 @@ rule limits_table:
         "../scripts/limits_table.py"
 
 
-# Issue 15: N0 and phi10 under each printed calibration target; the Q placement of GTR / Venox.
+# Issue 15: N0 and phi10 under each printed calibration target (the vehicles the thesis prints
+# a phi10 for, so adding another vehicle reruns no calibration); the Q placement of every
+# vehicle whose tabled b_q lies off the steering axis (any vehicle may, so it reads them all).
+CALIBRATION_FILES = {
+    vid: VEHICLE_FILES[vid] for vid in CALIBRATION_VEHICLE_IDS if vid in VEHICLE_FILES
+}
+
+
 rule calibration_table:
     input:
-        vehicles=sorted(VEHICLE_FILES.values()),
+        vehicles=sorted(CALIBRATION_FILES.values()),
         solver=SOLVER_SOURCES,
     output:
         calibration="results/tables/calibration.csv",
-        q_placement="results/tables/q_placement.csv",
     params:
-        vehicles=VEHICLE_FILES,
+        vehicles=CALIBRATION_FILES,
     conda:
         ENV
     log:
@@ -69,3 +75,23 @@ rule calibration_table:
         runtime=15,
     script:
         "../scripts/calibration_table.py"
+
+
+rule q_placement_table:
+    input:
+        vehicles=sorted(VEHICLE_FILES.values()),
+        solver=SOLVER_SOURCES,
+    output:
+        q_placement="results/tables/q_placement.csv",
+    params:
+        vehicles=VEHICLE_FILES,
+    conda:
+        ENV
+    log:
+        "results/logs/q_placement_table.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=15,
+    script:
+        "../scripts/q_placement_table.py"
