@@ -202,7 +202,10 @@ def write_png(path, fig, palette: bool = True) -> None:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     buf = io.BytesIO()
-    fig.savefig(buf, format="png", metadata={"Software": None})
+    # the palette path decodes this PNG at once: left uncompressed (the same pixels), it costs
+    # no zlib pass either way
+    fig.savefig(buf, format="png", metadata={"Software": None},
+                pil_kwargs={"compress_level": 0} if palette else None)
     plt.close(fig)
     if not palette:
         write_bytes(path, buf.getvalue())

@@ -3,6 +3,10 @@
 # each job gets only the parameters it depends on, so editing the sample size reruns the
 # chunks and the estimate only, and editing the envelope reruns the placement only.
 
+# The chunks, screening and sweeps are the run's longest jobs and need no other job: they start
+# before the solves (priority 20, after the diagnostics' 30-50), so the run does not end with
+# them and the figures waiting on them while a core stands idle.
+LONG_JOBS_PRIORITY = 20
 SENSITIVITY = PLAN.sensitivity
 PLACEMENT = PLAN.placement
 SENS_CHUNKS = SENSITIVITY.get("chunks", 0)
@@ -54,6 +58,7 @@ rule sensitivity_chunk:
         ENV
     log:
         "results/logs/sensitivity/chunk_{chunk}-of-{chunks}.log",
+    priority: LONG_JOBS_PRIORITY
     threads: 1
     resources:
         mem_mb=2000,
@@ -79,6 +84,7 @@ rule sensitivity_estimate:
         ENV
     log:
         "results/logs/sensitivity/estimate.log",
+    priority: LONG_JOBS_PRIORITY
     threads: 1
     resources:
         mem_mb=2000,
@@ -101,6 +107,7 @@ rule sensitivity_morris:
         ENV
     log:
         "results/logs/sensitivity/morris.log",
+    priority: LONG_JOBS_PRIORITY
     threads: 1
     resources:
         mem_mb=2000,
@@ -123,6 +130,7 @@ rule sensitivity_tornado:
         ENV
     log:
         "results/logs/sensitivity/tornado.log",
+    priority: LONG_JOBS_PRIORITY
     threads: 1
     resources:
         mem_mb=1000,
@@ -177,6 +185,7 @@ rule placement_sweep:
         ENV
     log:
         "results/logs/placement/{pvariant}.log",
+    priority: LONG_JOBS_PRIORITY
     threads: 1
     resources:
         mem_mb=1000,
