@@ -6,6 +6,7 @@ needs neither the solver nor a pipeline run; tests/test_report_e2e.py runs the r
 
 from __future__ import annotations
 
+import csv
 import html as htmlmod
 import re
 import shutil
@@ -13,7 +14,6 @@ import sys
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
 import pytest
 from test_report_fixtures import CHAPTERS, EVIL_NAME, make_figures, render
 
@@ -84,9 +84,11 @@ def _esc(text: str) -> str:
 
 def test_every_validation_row_in_the_appendix_and_each_disagreement_explained(synth):
     h = synth["html"]
-    rows = pd.read_csv(synth["results"] / "tables" / "validation.csv", keep_default_na=False)
+    with open(synth["results"] / "tables" / "validation.csv", newline="") as f:
+        cases = [row["case"] for row in csv.DictReader(f)]
+    assert cases
     appendix = h.split('id="app-validation"')[1].split('id="app-repro"')[0]
-    for case in rows["case"]:
+    for case in cases:
         assert f"<th>{_esc(case)}</th>" in appendix
     assert "<th>phi10 Grand King</th>" not in h.split('id="app-validation"')[0]
     section = h.split('id="sec-disagreements"')[1].split('id="sec-options-effect"')[0]
@@ -127,12 +129,13 @@ def test_invalid_states_are_masked(synth):
     from report import data as rd
     from report import rv_plane
 
-    df = rd.load_map(synth["results"], "grand_king").copy()
-    df.loc[~df["valid"], "steering_torque"] = 1e6  # garbage where the state is invalid
-    R, V, bad, Z = rd.grid(df, "steering_torque")
-    assert bad.sum() == (~df["valid"]).sum() > 0
+    m = rd.load_map(synth["results"], "grand_king")
+    garbage = np.where(m["valid"], m["steering_torque"], 1e6)  # where the state is invalid
+    m = m.with_fields(steering_torque=garbage)
+    R, V, bad, Z = rd.grid(m, "steering_torque")
+    assert bad.sum() == (~m["valid"]).sum() > 0
     fig, ax = plt.subplots()
-    rv_plane.contour_map(ax, df, "steering_torque", "τ", None, "RdBu_r", "%.1f")
+    rv_plane.contour_map(ax, m, "steering_torque", "τ", None, "RdBu_r", "%.1f")
     filled = [c for c in ax.collections if hasattr(c, "levels")]
     assert filled and max(np.max(c.levels) for c in filled) < 1e3
     plt.close(fig)

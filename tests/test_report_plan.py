@@ -8,7 +8,6 @@ import sys
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
 import pytest
 from test_report_fixtures import CONFIG_YAML, validated_config
 
@@ -151,9 +150,9 @@ def test_difference_is_taken_at_the_same_radius_and_speed():
     phi, R = np.meshgrid(rolls, radii, indexing="ij")
 
     def table(speed):
-        return pd.DataFrame({"roll_deg": phi.ravel(), "radius_m": R.ravel(),
-                             "speed_kmh": speed.ravel(), "steering_torque": 0.01 *
-                             speed.ravel() ** 2, "valid": np.ones(phi.size, bool)})
+        return data.from_columns({"roll_deg": phi.ravel(), "radius_m": R.ravel(),
+                                  "speed_kmh": speed.ravel(), "steering_torque": 0.01 *
+                                  speed.ravel() ** 2, "valid": np.ones(phi.size, bool)})
 
     base = table(3.6 * np.sqrt(9.81 * R * np.tan(np.radians(phi))))
     var = table(3.6 * np.sqrt(9.81 * R * np.tan(np.radians(phi * 1.1))))
@@ -161,8 +160,7 @@ def test_difference_is_taken_at_the_same_radius_and_speed():
     inside = np.isfinite(D)
     assert inside.sum() > 0.8 * D.size
     assert np.nanmax(np.abs(D)) < 0.2  # interpolation error only (values reach ~ 50)
-    var2 = var.copy()
-    var2["steering_torque"] += 1.0
+    var2 = var.with_fields(steering_torque=var["steering_torque"] + 1.0)
     _, _, D2 = data.difference_on_base(base, var2, "steering_torque")
     assert np.nanmean(D2) == pytest.approx(1.0, abs=0.2)
 

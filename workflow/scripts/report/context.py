@@ -243,10 +243,10 @@ class Context:
         vid = self.plan["torque_variant"]
         if vid is None:
             return None
-        df = rd.load_map(self.results, vid)
+        m = rd.load_map(self.results, vid)
         rows = []
         for r in self.plan["torque_radii_m"]:
-            b = rd.torque_parts_vs_speed(df, r, step=20.0)
+            b = rd.torque_parts_vs_speed(m, r, step=20.0)
             for i, s in enumerate(b["speeds"]):
                 parts = [b["parts"][k][i] for k, _ in rd.TORQUE_PARTS]
                 order = sorted(range(len(parts)), key=lambda j: -abs(parts[j]))

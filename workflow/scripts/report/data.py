@@ -9,9 +9,8 @@ from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
 
-from solver.io import MAP_DIGITS, read_json, read_map, write_rows
+from solver.io import MAP_DIGITS, Map, read_json, read_map, write_rows
 
 TORQUE_PARTS = [
     ("tau_gravity", "gravity τ_G"),
@@ -47,13 +46,49 @@ def load_manifest(results: Path) -> list[dict]:
     return list(read_json(Path(results) / "manifest.json"))
 
 
+class MapView:
+    """One map as read-only 2-D arrays over its sorted (roll, radius) grid (solver.io.Map):
+    `m[field]` has shape (rolls, radii), one radius per column; `roll_deg` and `radius_m` are
+    the axes. Read-only because a job's figures share one cached copy; `with_fields` gives a
+    new view with derived fields added."""
+
+    def __init__(self, roll_deg: np.ndarray, radius_m: np.ndarray, fields: dict):
+        self.roll_deg, self.radius_m = _frozen(roll_deg), _frozen(radius_m)
+        self._fields = {k: _frozen(v) for k, v in fields.items()}
+
+    @classmethod
+    def of(cls, m: Map) -> MapView:
+        return cls(m.roll_deg, m.radius_m, m.fields)
+
+    def __getitem__(self, field: str) -> np.ndarray:
+        return self._fields[field]
+
+    def __contains__(self, field: str) -> bool:
+        return field in self._fields
+
+    def with_fields(self, **fields: np.ndarray) -> MapView:
+        return MapView(self.roll_deg, self.radius_m, {**self._fields, **fields})
+
+
+def _frozen(a) -> np.ndarray:
+    a = np.asarray(a)
+    if a.flags.writeable:
+        a = a.view()
+        a.flags.writeable = False
+    return a
+
+
+def from_columns(columns: dict) -> MapView:
+    """A map from equal-length columns of states in any order (a full (roll, radius) grid)."""
+    return MapView.of(Map(columns))
+
+
 @lru_cache(maxsize=64)
-def _load_map_cached(path: str) -> pd.DataFrame:
-    m = read_map(path)    # sorted by roll, then radius
-    return pd.DataFrame({k: v.ravel() for k, v in m.fields.items()})
+def _load_map_cached(path: str) -> MapView:
+    return MapView.of(read_map(path))
 
 
-def load_map(results: Path, vid: str) -> pd.DataFrame:
+def load_map(results: Path, vid: str) -> MapView:
     return _load_map_cached(str(Path(results) / "maps" / f"{vid}.csv"))
 
 
@@ -61,28 +96,32 @@ def load_lines(results: Path, vid: str) -> dict:
     return read_json(Path(results) / "lines" / f"{vid}.json")
 
 
-def grid(df: pd.DataFrame, field: str, valid_only: bool = True):
+def grid(m: MapView, field: str, valid_only: bool = True):
     """(R, V, bad, Z) as 2-D arrays on the (roll, radius) grid; bad where invalid or not
     finite."""
-    rolls = np.unique(df["roll_deg"].to_numpy())
-    radii = np.unique(df["radius_m"].to_numpy())
-    shape = (rolls.size, radii.size)
-    full = pd.MultiIndex.from_product([rolls, radii], names=["roll_deg", "radius_m"])
-    d = df.set_index(["roll_deg", "radius_m"]).reindex(full).reset_index()
-    R = np.broadcast_to(radii, shape).copy()
-    V = d["speed_kmh"].to_numpy(dtype=float).reshape(shape)
-    Z = d[field].to_numpy(dtype=float).reshape(shape) if field != "region" else \
-        d[field].to_numpy().reshape(shape)
+    R = np.broadcast_to(m.radius_m, (m.roll_deg.size, m.radius_m.size)).copy()
+    V = np.asarray(m["speed_kmh"], dtype=float)
+    Z = m[field] if field == "region" else np.asarray(m[field], dtype=float)
     bad = ~np.isfinite(V)
     if field != "region":
         bad |= ~np.isfinite(Z)
     if valid_only:
-        bad |= ~d["valid"].fillna(False).to_numpy(dtype=bool).reshape(shape)
+        bad |= ~m["valid"]
     V = np.where(np.isfinite(V), V, np.nan)
     return R, V, bad, Z
 
 
-def difference_on_base(base: pd.DataFrame, var: pd.DataFrame, field: str):
+def _by_speed(m: MapView, radius: float, usable: np.ndarray, speed: np.ndarray, fields):
+    """The usable states of the map's columns at `radius` (np.isclose), taken in roll order and
+    sorted by speed: (speed, [field values]). The sort is stable, so states of equal speed (none
+    in the pipeline's maps) keep their roll order."""
+    sel = usable & np.isclose(m.radius_m, radius)[None, :]
+    v = speed[sel]
+    order = np.argsort(v, kind="stable")
+    return v[order], [np.asarray(m[f], dtype=float)[sel][order] for f in fields]
+
+
+def difference_on_base(base: MapView, var: MapView, field: str):
     """(R, V, D) on the base map's (roll, radius) mesh: D = variant - base at the same turn
     radius and speed (the variant's field interpolated in speed along each radius, over its
     valid states); NaN where either is invalid or the speed lies outside the variant's valid
@@ -91,12 +130,12 @@ def difference_on_base(base: pd.DataFrame, var: pd.DataFrame, field: str):
     R, V, bad, Zb = grid(base, field)
     radii = R[0]
     out = np.full(Zb.shape, np.nan)
-    g = var[var["valid"] & np.isfinite(var["speed_kmh"]) & np.isfinite(var[field])]
+    speed = np.asarray(var["speed_kmh"], dtype=float)
+    usable = var["valid"] & np.isfinite(speed) & np.isfinite(np.asarray(var[field], float))
     for j, r in enumerate(radii):
-        col = g[np.isclose(g["radius_m"], r)].sort_values("speed_kmh")
-        if len(col) < 2:
+        vs, (zs,) = _by_speed(var, r, usable, speed, [field])
+        if vs.size < 2:
             continue
-        vs, zs = col["speed_kmh"].to_numpy(float), col[field].to_numpy(float)
         keep = np.concatenate([[True], np.diff(vs) > 0])  # speed rises with roll at one R
         vs, zs = vs[keep], zs[keep]
         v = V[:, j]
@@ -105,17 +144,17 @@ def difference_on_base(base: pd.DataFrame, var: pd.DataFrame, field: str):
     return R, V, out
 
 
-def torque_parts_vs_speed(df: pd.DataFrame, radius: float, step: float = 5.0) -> dict:
+def torque_parts_vs_speed(m: MapView, radius: float, step: float = 5.0) -> dict:
     """The seven torque parts at one radius on a regular speed grid, interpolated (linearly in
     speed) between the valid map states at that radius; empty when fewer than two are valid."""
-    g = df[np.isclose(df["radius_m"], radius) & df["valid"]].sort_values("speed_kmh")
-    g = g[np.isfinite(g["speed_kmh"])]
-    if len(g) < 2:
+    speed = np.asarray(m["speed_kmh"], dtype=float)
+    names = [k for k, _ in TORQUE_PARTS] + ["steering_torque"]
+    v, columns = _by_speed(m, radius, m["valid"] & np.isfinite(speed), speed, names)
+    if v.size < 2:
         return {"radius": radius, "speeds": [], "parts": {}, "total": []}
-    v = g["speed_kmh"].to_numpy(float)
     lo = math.ceil(max(v.min(), step) / step) * step
     speeds = np.arange(lo, v.max() + 1e-9, step)
-    parts = {k: np.interp(speeds, v, g[k].to_numpy(float)) for k, _ in TORQUE_PARTS}
-    total = np.interp(speeds, v, g["steering_torque"].to_numpy(float))
+    *parts, total = (np.interp(speeds, v, z) for z in columns)
     return {"radius": radius, "speeds": speeds.tolist(),
-            "parts": {k: p.tolist() for k, p in parts.items()}, "total": total.tolist()}
+            "parts": {k: p.tolist() for (k, _), p in zip(TORQUE_PARTS, parts, strict=True)},
+            "total": total.tolist()}

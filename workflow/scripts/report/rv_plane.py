@@ -76,8 +76,8 @@ def _xi_label(u: float) -> str:
     return "∞" if abs(u) < 1e-12 else f"{1 / u:.3g}"
 
 
-def contour_map(ax, df, field, label, levels, cmap, fmt) -> None:
-    R, V, bad, Z = rd.grid(df, field)
+def contour_map(ax, m: rd.MapView, field, label, levels, cmap, fmt) -> None:
+    R, V, bad, Z = rd.grid(m, field)
     Z = np.where(bad, np.nan, Z.astype(float))
     norm = None
     if field == "steering_ratio":
@@ -133,13 +133,13 @@ def _invalid_backdrop(ax, R, V, bad) -> None:
     ax.contourf(R, Vb, Zb, levels=[0.5, 1.5], colors=["#EEEEEE"], alpha=0.6)
 
 
-def maps_figure(df, title: str):
+def maps_figure(m: rd.MapView, title: str):
     # fixed margins, not constrained layout: these are drawn once per variant, and the layout
     # solver was a third of the drawing time (the figure shows the same)
     fig, axes = plt.subplots(2, 2, figsize=(11, 8.2))
     fig.subplots_adjust(left=0.06, right=0.98, bottom=0.07, top=0.93, wspace=0.22, hspace=0.3)
     for ax, (field, label, levels, cmap, fmt) in zip(axes.ravel(), MAP_SPECS, strict=True):
-        contour_map(ax, df, field, label, levels, cmap, fmt)
+        contour_map(ax, m, field, label, levels, cmap, fmt)
     fig.suptitle(tex_safe(title) + " — hatched: invalid (tyre slip beyond limit)", fontsize=10)
     return fig
 
@@ -163,11 +163,11 @@ def draw_lines(ax, lines: dict, style_override: dict | None = None, label_suffix
     return handles
 
 
-def chart_figure(df, lines: dict, title: str):
+def chart_figure(m: rd.MapView, lines: dict, title: str):
     """Characteristic chart (thesis Fig 4-8): regions shaded and labelled, the four lines."""
     fig, ax = plt.subplots(figsize=(8.4, 5.6))
     fig.subplots_adjust(left=0.08, right=0.98, bottom=0.09, top=0.93)
-    R, V, _, reg = rd.grid(df, "region", valid_only=False)
+    R, V, _, reg = rd.grid(m, "region", valid_only=False)
     names = [r for r in rd.REGION_ORDER if (reg == r).any()]
     ok = np.isfinite(V)
     Vf = _fill_speed(V)
@@ -185,7 +185,7 @@ def chart_figure(df, lines: dict, title: str):
     handles = draw_lines(ax, lines)
     handles += [Patch(facecolor=REGION_COLOURS.get(r, "#FFF"), edgecolor="0.5",
                       label=f"region {r}") for r in names]
-    top = float(np.nanmax(df["roll_deg"])) if len(df) else 0.0
+    top = float(np.nanmax(m.roll_deg)) if m.roll_deg.size else 0.0
     handles.append(Patch(facecolor="white", edgecolor="0.5",
                          label=f"not computed (φ > {top:g}°)"))
     ax.legend(handles=handles, loc="upper left", ncol=2)

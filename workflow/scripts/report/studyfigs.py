@@ -27,13 +27,12 @@ METRIC_TITLES = {
 }
 
 
-def _with_inverse_ratio(df):
-    if "inv_ratio" not in df:
-        df = df.copy()
-        with np.errstate(divide="ignore"):
-            r = df["steering_ratio"].to_numpy(float)
-            df["inv_ratio"] = np.where(np.isinf(r), 0.0, 1.0 / r)
-    return df
+def _with_inverse_ratio(m: rd.MapView) -> rd.MapView:
+    if "inv_ratio" in m:
+        return m
+    with np.errstate(divide="ignore"):
+        r = np.asarray(m["steering_ratio"], dtype=float)
+        return m.with_fields(inv_ratio=np.where(np.isinf(r), 0.0, 1.0 / r))
 
 
 def _load(results: Path, vid: str):
@@ -247,8 +246,8 @@ def bank_sweep(results, plan, spec, tables):
 
 def torque_parts(results, plan, spec, tables):
     vid = plan["torque_variant"]
-    df = rd.load_map(results, vid)
-    blocks = [rd.torque_parts_vs_speed(df, r) for r in plan["torque_radii_m"]]
+    m = rd.load_map(results, vid)
+    blocks = [rd.torque_parts_vs_speed(m, r) for r in plan["torque_radii_m"]]
     return metric_charts.torque_parts_figure(blocks, f"{_label(plan, vid)}: the seven "
                                              "steering-torque parts")
 

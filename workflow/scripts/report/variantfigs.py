@@ -14,9 +14,9 @@ def draw(results: Path, plan: dict, vid: str, out_maps: Path, out_chart: Path) -
     rv_plane.configure(plan)
     label = plan["labels"].get(vid, vid) + (" (approximate)" if vid in plan["approximate"]
                                             else "")
-    df = rd.load_map(results, vid)
-    write_png(out_maps, rv_plane.maps_figure(df, label))
-    write_png(out_chart, rv_plane.chart_figure(df, rd.load_lines(results, vid), label))
+    m = rd.load_map(results, vid)
+    write_png(out_maps, rv_plane.maps_figure(m, label))
+    write_png(out_chart, rv_plane.chart_figure(m, rd.load_lines(results, vid), label))
 
 
 def main(inputs, outputs, params) -> str:
