@@ -41,10 +41,7 @@ REPORT_TABLES = {
     "q_placement": "results/tables/q_placement.csv",
 }
 REPORT_EXTRA = ["results/tables/reproduction.meta.json"] if REPRODUCTION_ACTIVE else []
-
-
-wildcard_constraints:
-    figure_key="|".join(STUDY_FIGURE_KEYS) or "none",
+STUDY_FIGURE_GROUPS = _rp.figure_groups(REPORT_PLAN, REPORT_TABLES)
 
 
 rule metrics_table:
@@ -103,34 +100,45 @@ rule plot_variant:
         "../scripts/plot_variant.py"
 
 
-rule plot_study:
-    input:
-        maps=lambda w: variant_outputs(
-            _rp.figure_job(REPORT_PLAN, w.figure_key)["figure"]["variants"], ["map", "lines"]
-        ),
-        tables=lambda w: list(_rp.figure_tables(REPORT_PLAN, w.figure_key, REPORT_TABLES).values()),
-        code=FIGURE_CODE,
-    output:
-        figure=report(
-            "results/figures/study-{figure_key}.png",
-            caption="../../reports/captions/studies.rst",
-            category="Studies",
-            labels={"figure": "{figure_key}"},
-        ),
-    params:
-        plan=lambda w: _rp.figure_job(REPORT_PLAN, w.figure_key),
-        tables=lambda w: _rp.figure_tables(REPORT_PLAN, w.figure_key, REPORT_TABLES),
-        results=lambda w, output: str(Path(output.figure).parent.parent),
-    conda:
-        ENV
-    log:
-        "results/logs/plot_study/{figure_key}.log",
-    threads: 1
-    resources:
-        mem_mb=1500,
-        runtime=10,
-    script:
-        "../scripts/plot_study.py"
+# One rule per group of study figures that read the same maps and tables
+# (report/plan.figure_groups): the group's figures always rerun together, so one process draws
+# them and pays matplotlib's import once.
+for _keys in STUDY_FIGURE_GROUPS:
+    _tables = _rp.figure_tables(REPORT_PLAN, _keys[0], REPORT_TABLES)
+
+    rule:
+        name:
+            "plot_study_" + "_".join(_keys)
+        input:
+            maps=variant_outputs(
+                _rp.figure_job(REPORT_PLAN, _keys[0])["figure"]["variants"], ["map", "lines"]
+            ),
+            tables=list(_tables.values()),
+            code=FIGURE_CODE,
+        output:
+            figures=[
+                report(
+                    f"results/figures/study-{key}.png",
+                    caption="../../reports/captions/studies.rst",
+                    category="Studies",
+                    labels={"figure": key},
+                )
+                for key in _keys
+            ],
+        params:
+            plans=[_rp.figure_job(REPORT_PLAN, key) for key in _keys],
+            tables=_tables,
+            results=lambda w, output: str(Path(output[0]).parent.parent),
+        conda:
+            ENV
+        log:
+            f"results/logs/plot_study/{'_'.join(_keys)}.log",
+        threads: 1
+        resources:
+            mem_mb=1500,
+            runtime=10,
+        script:
+            "../scripts/plot_study.py"
 
 
 rule report:

@@ -208,3 +208,15 @@ def figure_tables(plan: dict, key: str, tables: dict) -> dict:
     """name -> path of the tables one study figure reads (those this run writes)."""
     spec = next(f for f in plan["study_figures"] if f["key"] == key)
     return {name: tables[name] for name in spec["tables"] if name in tables}
+
+
+def figure_groups(plan: dict, tables: dict) -> list[list[str]]:
+    """The study figures' keys, grouped by what they read (the same variants in the same order
+    and the same tables), in plan order. One job draws a group: its figures always rerun
+    together, and each job spends about 0.4 s importing matplotlib before it draws."""
+    groups: dict[tuple, list[str]] = {}
+    for spec in plan["study_figures"]:
+        reads = (tuple(spec["variants"]),
+                 tuple(sorted(figure_tables(plan, spec["key"], tables).items())))
+        groups.setdefault(reads, []).append(spec["key"])
+    return list(groups.values())

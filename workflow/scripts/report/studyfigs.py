@@ -309,9 +309,9 @@ def draw(results: Path, plan: dict, spec: dict, tables: dict, out: Path) -> None
 
 
 def main(inputs, outputs, params) -> str:
-    """One study figure: params.plan (plan.figure_job), params.tables (name -> csv)."""
-    plan = params.plan
-    spec = plan["figure"]
+    """The study figures of one group (plan.figure_groups): params.plans (plan.figure_job of
+    each, in the order of outputs.figures), params.tables (name -> csv, the group's)."""
     tables = {name: read_table(path) for name, path in dict(params.tables).items()}
-    draw(Path(params.results), plan, spec, tables, Path(outputs.figure))
-    return str(outputs.figure)
+    for plan, out in zip(params.plans, outputs.figures, strict=True):
+        draw(Path(params.results), plan, plan["figure"], tables, Path(out))
+    return ", ".join(str(out) for out in outputs.figures)
