@@ -94,6 +94,25 @@ def test_job_plan_holds_only_its_own_variants(cfg_file):
     assert plan.figure_job(a, "dashboard") != plan.figure_job(b, "dashboard")
 
 
+def test_figure_groups_share_exactly_their_inputs(cfg_file):
+    from report import plan
+    cfg = validated_config(cfg_file, geometry="exact")
+    p = plan.make_plan(_manifest("exact", "printed"), cfg)
+    tables = {"metrics": "m.csv", "validation": "v.csv", "camber": "c.csv", "posture": "p.csv"}
+    groups = plan.figure_groups(p, tables)
+    keys = [f["key"] for f in p["study_figures"]]
+    assert [k for g in groups for k in g] == keys          # a partition, in plan order
+    assert any(len(g) > 1 for g in groups)                  # e.g. a study's diff and lines
+
+    def reads(key):
+        spec = next(f for f in p["study_figures"] if f["key"] == key)
+        return spec["variants"], plan.figure_tables(p, key, tables)
+    for g in groups:
+        assert all(reads(k) == reads(g[0]) for k in g)
+    for i, g in enumerate(groups):                          # different inputs, different jobs
+        assert all(reads(g[0]) != reads(h[0]) for h in groups[i + 1:])
+
+
 THESIS = {
     "scalars": [{"source": "Section 4-2", "quantity": "phi10", "case": "phi10 GK",
                  "table": "comparison", "where": {"vehicle": "gk", "rider": "True"},
