@@ -113,6 +113,17 @@ def test_figure_groups_share_exactly_their_inputs(cfg_file):
         assert all(reads(g[0]) != reads(h[0]) for h in groups[i + 1:])
 
 
+def test_variant_figure_groups_pair_a_vehicle_with_its_empty_variant(cfg_file):
+    from report import plan
+    cfg = validated_config(cfg_file, geometry="exact")
+    p = plan.make_plan(_manifest("exact", "printed"), cfg)
+    groups = plan.variant_figure_groups(p)
+    assert sorted(v for g in groups for v in g) == sorted(p["figure_variants"])
+    assert ["grand_king", "grand_king-empty"] in groups     # one vehicle file, one job
+    assert ["gtr"] in groups                                # no empty variant in this manifest
+    assert ["grand_king-bank10"] in groups                  # a study variant stays alone
+
+
 THESIS = {
     "scalars": [{"source": "Section 4-2", "quantity": "phi10", "case": "phi10 GK",
                  "table": "comparison", "where": {"vehicle": "gk", "rider": "True"},

@@ -5,6 +5,7 @@
 # a new vehicle file adds its figures and sections without any change here or in the
 # templates, and reruns only the jobs it touches.
 
+import re
 import sys as _sys
 
 _SCRIPTS = str(ROOT / "workflow" / "scripts")
@@ -42,6 +43,7 @@ REPORT_TABLES = {
 }
 REPORT_EXTRA = ["results/tables/reproduction.meta.json"] if REPRODUCTION_ACTIVE else []
 STUDY_FIGURE_GROUPS = _rp.figure_groups(REPORT_PLAN, REPORT_TABLES)
+VARIANT_FIGURE_GROUPS = _rp.variant_figure_groups(REPORT_PLAN)
 
 
 rule metrics_table:
@@ -67,37 +69,50 @@ rule metrics_table:
         "../scripts/metrics_table.py"
 
 
-rule plot_variant:
-    input:
-        map="results/maps/{variant}.csv",
-        lines="results/lines/{variant}.json",
-        code=FIGURE_CODE,
-    output:
-        maps=report(
-            "results/figures/{variant}_maps.png",
-            caption="../../reports/captions/variant_maps.rst",
-            category="Contour maps",
-            labels={"variant": "{variant}", "figure": "contour maps"},
-        ),
-        chart=report(
-            "results/figures/{variant}_chart.png",
-            caption="../../reports/captions/variant_chart.rst",
-            category="Characteristic charts",
-            labels={"variant": "{variant}", "figure": "characteristic chart"},
-        ),
-    params:
-        plan=lambda w: _rp.job_plan(REPORT_PLAN, [w.variant]),
-        variant=lambda w: w.variant,
-    conda:
-        ENV
-    log:
-        "results/logs/plot_variant/{variant}.log",
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=10,
-    script:
-        "../scripts/plot_variant.py"
+# One rule per group of variants with figures (report/plan.variant_figure_groups): a vehicle
+# with and without its rider in one job, as both rerun whenever the vehicle file changes.
+for _ids in VARIANT_FIGURE_GROUPS:
+    _name = re.sub(r"\W", "_", _ids[0])  # a rule name is an identifier
+
+    rule:
+        name:
+            f"plot_variant_{_name}"
+        input:
+            maps=[f"results/maps/{v}.csv" for v in _ids],
+            lines=[f"results/lines/{v}.json" for v in _ids],
+            code=FIGURE_CODE,
+        output:
+            maps=[
+                report(
+                    f"results/figures/{v}_maps.png",
+                    caption="../../reports/captions/variant_maps.rst",
+                    category="Contour maps",
+                    labels={"variant": v, "figure": "contour maps"},
+                )
+                for v in _ids
+            ],
+            charts=[
+                report(
+                    f"results/figures/{v}_chart.png",
+                    caption="../../reports/captions/variant_chart.rst",
+                    category="Characteristic charts",
+                    labels={"variant": v, "figure": "characteristic chart"},
+                )
+                for v in _ids
+            ],
+        params:
+            plan=_rp.job_plan(REPORT_PLAN, _ids),
+            variants=_ids,
+        conda:
+            ENV
+        log:
+            f"results/logs/plot_variant/{_ids[0]}.log",
+        threads: 1
+        resources:
+            mem_mb=1000,
+            runtime=10,
+        script:
+            "../scripts/plot_variant.py"
 
 
 # One rule per group of study figures that read the same maps and tables
@@ -108,7 +123,7 @@ for _keys in STUDY_FIGURE_GROUPS:
 
     rule:
         name:
-            "plot_study_" + "_".join(_keys)
+            f"plot_study_{'_'.join(_keys)}"
         input:
             maps=variant_outputs(
                 _rp.figure_job(REPORT_PLAN, _keys[0])["figure"]["variants"], ["map", "lines"]

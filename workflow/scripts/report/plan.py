@@ -133,6 +133,26 @@ def variant_figures(vid: str) -> dict[str, str]:
     return {"maps": f"{vid}_maps.png", "chart": f"{vid}_chart.png"}
 
 
+def variant_figure_groups(plan: dict) -> list[list[str]]:
+    """The variants with figures, grouped by job: a vehicle with and without its rider (both
+    solved from the one vehicle file, so they rerun together), every other variant alone, in
+    the order of plan['figure_variants']. One process draws a group and pays matplotlib's
+    import (about 0.4 s) once."""
+    wanted = plan["figure_variants"]
+    pair = {}
+    for entry in plan["vehicles"]:
+        ids = [i for i in (entry["base"], entry["empty"]) if i in wanted]
+        for i in ids:
+            pair[i] = ids
+    groups, seen = [], set()
+    for vid in wanted:
+        if vid not in seen:
+            group = pair.get(vid, [vid])
+            groups.append(group)
+            seen.update(group)
+    return groups
+
+
 def study_figures(plan: dict) -> list[dict]:
     """Every study figure: {'key', 'file' (under results/figures/), 'type', 'variants'}; each
     is drawn by its own job from the variants it lists (plus the tables its type reads)."""

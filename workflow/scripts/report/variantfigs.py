@@ -1,4 +1,4 @@
-"""The figures of one variant: the four contour maps (2 x 2) and the characteristic chart."""
+"""The figures of a variant: the four contour maps (2 x 2) and the characteristic chart."""
 
 from __future__ import annotations
 
@@ -20,7 +20,9 @@ def draw(results: Path, plan: dict, vid: str, out_maps: Path, out_chart: Path) -
 
 
 def main(inputs, outputs, params) -> str:
-    """inputs: map, lines; outputs: maps, chart; params: plan, variant."""
-    draw(Path(inputs.map).parent.parent, params.plan, params.variant, Path(outputs.maps),
-         Path(outputs.chart))
-    return f"{outputs.maps}, {outputs.chart}"
+    """The figures of a group of variants (plan.variant_figure_groups): inputs: maps, lines;
+    outputs: maps, charts; params: plan, variants (all in the same order)."""
+    results = Path(inputs.maps[0]).parent.parent
+    for vid, maps, chart in zip(params.variants, outputs.maps, outputs.charts, strict=True):
+        draw(results, params.plan, vid, Path(maps), Path(chart))
+    return ", ".join([*map(str, outputs.maps), *map(str, outputs.charts)])
