@@ -107,3 +107,21 @@ def test_scripts_run_in_process_from_their_inputs(tmp_path):
     header, row = table.read_text().splitlines()
     assert header.startswith("variant,vehicle,rider,phi10_deg") and row.startswith("gtr,gtr,")
     assert read_json(tmp_path / "comparison.meta.json")["caption"].startswith("Vehicle")
+
+
+def test_cancel_pending_timers_leaves_no_timer_to_wait_for():
+    import threading
+    import time
+
+    from workflow.lib.main_process import cancel_pending_timers
+
+    fired = []
+    timers = [threading.Timer(30.0, fired.append, args=(i,)) for i in range(3)]
+    for t in timers:
+        t.start()
+    start = time.monotonic()
+    assert cancel_pending_timers() >= 3
+    for t in timers:
+        t.join(timeout=5.0)
+        assert not t.is_alive()
+    assert time.monotonic() - start < 5.0 and fired == []

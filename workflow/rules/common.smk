@@ -15,6 +15,7 @@ from solver.errors import InputError  # noqa: E402
 from workflow.lib import plan as _plan  # noqa: E402
 from workflow.lib import validation_plan as _validation  # noqa: E402
 from workflow.lib.config import config_file_of, follow_the_main_process_config  # noqa: E402
+from workflow.lib.main_process import cancel_pending_timers  # noqa: E402
 
 follow_the_main_process_config(workflow, config)  # cluster jobs: see workflow/lib/config.py
 
@@ -71,3 +72,7 @@ def study_inputs(name, kind):
 
 # what validation.csv reads, cut to the vehicles the thesis names (workflow/lib/plan.py)
 VALIDATION = _validation.validation_sources(PLAN, _validation.thesis_values(ROOT))
+
+
+onsuccess:
+    cancel_pending_timers()  # the scheduler's wake-up timers: see workflow/lib/main_process.py
