@@ -76,3 +76,7 @@ VALIDATION = _validation.validation_sources(PLAN, _validation.thesis_values(ROOT
 
 onsuccess:
     cancel_pending_timers()  # the scheduler's wake-up timers: see workflow/lib/main_process.py
+
+
+onerror:
+    cancel_pending_timers()  # also after a failed job or Ctrl-C
