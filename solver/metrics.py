@@ -178,14 +178,18 @@ def _illinois(part, field, radius_m, lo, hi, zlo, zhi, options):
         speed[at_lo], ok[at_lo] = st["speed_kmh"], st["valid"]
         active &= ~at_lo
     for _ in range(LINE_ITERATIONS):
-        if not active.any():
+        rows = np.flatnonzero(active)
+        if not rows.size:
             break
         with np.errstate(invalid="ignore", divide="ignore"):
             x = np.where(zhi != zlo, hi - zhi * (hi - lo) / (zhi - zlo), 0.5 * (lo + hi))
-        st = solve(part, roll_deg=x, radius_m=radius_m, phi10_deg=np.inf, **options).fields
-        z = st[field]
-        speed = np.where(active, st["speed_kmh"], speed)
-        ok = np.where(active, st["valid"], ok)
+        # only the rows still searching are solved (a row's state does not depend on its
+        # batch); the others keep their root, and their brackets are no longer read
+        st = solve(part if rows.size == lo.size else part.take(rows), roll_deg=x[rows],
+                   radius_m=radius_m, phi10_deg=np.inf, **options).fields
+        z = np.full(lo.size, np.nan)
+        z[rows] = st[field]
+        speed[rows], ok[rows] = st["speed_kmh"], st["valid"]
         exact = z == 0
         left = np.sign(z) == np.sign(zlo)
         # Illinois: halve the retained end's value when the same end is kept twice
