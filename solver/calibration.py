@@ -69,7 +69,8 @@ THESIS_PHI10 = (
     ("grand_king-C_lambda_r-x0.8", "grand_king",
      {"kind": "perturb", "parameter": "C_lambda_r", "factor": 0.8}, ((21.2, "Table 4-15"),)),
 )
-# the vehicles calibration.csv reads: adding any other vehicle to a run leaves it as it is
+# the vehicles calibration.csv reads (the calibration case and every machine of THESIS_PHI10,
+# printed value or not): adding any other vehicle to a run leaves it as it is
 CALIBRATION_VEHICLE_IDS = tuple(sorted({CALIBRATION_VEHICLE, *(v[1] for v in THESIS_PHI10)}))
 CALIBRATION_COLUMNS = ("target_case", "target_source", "target_phi10_deg", "N0_N", "variant",
                        "phi10_deg", "phi10_shift_deg", "thesis_phi10_deg", "thesis_source",

@@ -109,19 +109,47 @@ def test_scripts_run_in_process_from_their_inputs(tmp_path):
     assert read_json(tmp_path / "comparison.meta.json")["caption"].startswith("Vehicle")
 
 
-def test_cancel_pending_timers_leaves_no_timer_to_wait_for():
+def test_cancel_pending_timers_cancels_the_schedulers_timers_only():
     import threading
     import time
 
     from workflow.lib.main_process import cancel_pending_timers
 
+    class JobScheduler:           # the method that starts Snakemake's wake-up timers
+        def _schedule_reevalutation(self, delay):
+            timer = threading.Timer(delay, lambda: fired.append("scheduler"))
+            timer.start()
+            return timer
+
     fired = []
-    timers = [threading.Timer(30.0, fired.append, args=(i,)) for i in range(3)]
-    for t in timers:
-        t.start()
-    start = time.monotonic()
-    assert cancel_pending_timers() >= 3
-    for t in timers:
-        t.join(timeout=5.0)
-        assert not t.is_alive()
-    assert time.monotonic() - start < 5.0 and fired == []
+    ours = [JobScheduler()._schedule_reevalutation(30.0) for _ in range(3)]
+    other = threading.Timer(30.0, fired.append, args=("other",))
+    other.start()
+    try:
+        start = time.monotonic()
+        assert cancel_pending_timers() == 3
+        for t in ours:
+            t.join(timeout=5.0)
+            assert not t.is_alive()
+        assert time.monotonic() - start < 5.0 and fired == []
+        assert other.is_alive()   # a timer that is not the scheduler's is left alone
+    finally:
+        other.cancel()
+
+
+def test_the_workflow_plan_imports_no_heavy_library():
+    # every `snakemake` call, a dry run included, builds the plan: scipy.stats alone took 0.8 s
+    import subprocess
+
+    root = Path(__file__).resolve().parents[1]
+    code = ("import sys, yaml\n"
+            "from workflow.lib import plan, design_plan, validation_plan\n"
+            "import solver.sensitivity, solver.placement, solver.calibration\n"
+            "cfg = yaml.safe_load(open('config/config.yaml'))\n"
+            "plan.build_plan(cfg, config_file='config/config.yaml')\n"
+            "heavy = ('scipy', 'pandas', 'matplotlib')\n"
+            "print(sorted(m for m in sys.modules if m.split('.')[0] in heavy))\n")
+    proc = subprocess.run([sys.executable, "-c", code], cwd=root, capture_output=True,
+                          text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.strip() == "[]"

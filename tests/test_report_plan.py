@@ -113,6 +113,21 @@ def test_figure_groups_share_exactly_their_inputs(cfg_file):
         assert all(reads(g[0]) != reads(h[0]) for h in groups[i + 1:])
 
 
+def test_a_new_study_variant_changes_only_its_own_study_figures(cfg_file):
+    """A figure's params hold its own study's list only, so a figure group (which shares one
+    job) reruns only when its own figures would."""
+    from report import plan
+    cfg = validated_config(cfg_file, geometry="exact")
+    a = plan.make_plan(_manifest("exact", "printed"), cfg)
+    b = plan.make_plan(_manifest("exact", "printed") + [
+        {"id": "grand_king-bank5", "vehicle": "grand_king", "label": "bank 5",
+         "spec": {"kind": "base"}, "bank_deg": 5.0, "geometry": "exact",
+         "equations": "printed"}], cfg)
+    changed = {f["key"] for f in a["study_figures"]
+               if plan.figure_job(a, f["key"]) != plan.figure_job(b, f["key"])}
+    assert changed == {"bank_diff"}
+
+
 def test_variant_figure_groups_pair_a_vehicle_with_its_empty_variant(cfg_file):
     from report import plan
     cfg = validated_config(cfg_file, geometry="exact")

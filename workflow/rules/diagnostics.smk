@@ -47,9 +47,11 @@ rule limits_table:
         "../scripts/limits_table.py"
 
 
-# Issue 15: N0 and phi10 under each printed calibration target (the vehicles the thesis prints
-# a phi10 for, so adding another vehicle reruns no calibration); the Q placement of every
-# vehicle whose tabled b_q lies off the steering axis (any vehicle may, so it reads them all).
+# Issue 15: N0 and phi10 under each printed calibration target, over the vehicles that
+# calibration.csv lists (the thesis's five machines, solver.calibration.CALIBRATION_VEHICLE_IDS),
+# so adding another vehicle leaves it as it is; the Q placement of every vehicle whose tabled
+# b_q lies off the steering axis (any vehicle may, so it reads them all, and calibrates the
+# program's N0 on Grand King itself, 0.5 s).
 CALIBRATION_FILES = {
     vid: VEHICLE_FILES[vid] for vid in CALIBRATION_VEHICLE_IDS if vid in VEHICLE_FILES
 }
@@ -89,6 +91,9 @@ rule q_placement_table:
         ENV
     log:
         "results/logs/q_placement_table.log",
+    # after the long independent jobs (20-50), before the solves and figures (0): the report
+    # waits for it
+    priority: 10
     threads: 1
     resources:
         mem_mb=1000,

@@ -71,8 +71,14 @@ rule metrics_table:
 
 # One rule per group of variants with figures (report/plan.variant_figure_groups): a vehicle
 # with and without its rider in one job, as both rerun whenever the vehicle file changes.
+_rule_names = set()
 for _ids in VARIANT_FIGURE_GROUPS:
-    _name = re.sub(r"\W", "_", _ids[0])  # a rule name is an identifier
+    _name = _base = re.sub(r"\W", "_", _ids[0])  # an identifier, unique ("a-b" and "a_b")
+    _n = 1
+    while _name in _rule_names:
+        _n += 1
+        _name = f"{_base}_{_n}"
+    _rule_names.add(_name)
 
     rule:
         name:
@@ -162,6 +168,10 @@ rule report:
         tables=list(REPORT_TABLES.values()) + REPORT_EXTRA,
         regions=variant_outputs(VARIANTS, ["regions"]),
         lines=variant_outputs(VARIANTS, ["lines"]),
+        # the torque breakdown's table is read from this variant's map (report/context.py)
+        torque_map=variant_outputs(
+            [REPORT_PLAN["torque_variant"]] if REPORT_PLAN["torque_variant"] else [], ["map"]
+        ),
         figures=VARIANT_FIGURE_FILES
         + [f"results/figures/study-{k}.png" for k in STUDY_FIGURE_KEYS],
         config=REPORT_CONFIG,

@@ -3,9 +3,10 @@
 # each job gets only the parameters it depends on, so editing the sample size reruns the
 # chunks and the estimate only, and editing the envelope reruns the placement only.
 
-# The chunks, screening and sweeps are the run's longest jobs and need no other job: they start
-# before the solves (priority 20, after the diagnostics' 30-50), so the run does not end with
-# them and the figures waiting on them while a core stands idle.
+# The chunks, screening and sweeps are the run's longest jobs and need no solve (the Sobol'
+# estimate only the chunks): they start before the solves (priority 20, after the diagnostics'
+# 30-50), so the run does not end with them and the figures waiting on them while a core
+# stands idle.
 LONG_JOBS_PRIORITY = 20
 SENSITIVITY = PLAN.sensitivity
 PLACEMENT = PLAN.placement

@@ -154,8 +154,9 @@ def variant_figure_groups(plan: dict) -> list[list[str]]:
 
 
 def study_figures(plan: dict) -> list[dict]:
-    """Every study figure: {'key', 'file' (under results/figures/), 'type', 'variants'}; each
-    is drawn by its own job from the variants it lists (plus the tables its type reads)."""
+    """Every study figure: {'key', 'file' (under results/figures/), 'type', 'variants'}, drawn
+    from the variants it lists (plus the tables its type reads), by one job with the figures
+    that read the same (figure_groups)."""
     figs = []
 
     def add(key, typ, variants, **extra):
@@ -207,13 +208,20 @@ def job_plan(plan: dict, ids, keep=()) -> dict:
     return out
 
 
+def study_list(key: str) -> str:
+    """The plan list of a diff or overlay figure's own variants, from its key."""
+    for prefix, name in (("bodies", "bodies"), ("posture", "posture"), ("bank", "banked")):
+        if key.startswith(prefix):
+            return name
+    return "options"
+
+
 def figure_job(plan: dict, key: str) -> dict:
     """The plan slice of one study figure (its spec included as `figure`)."""
     spec = next(f for f in plan["study_figures"] if f["key"] == key)
     keep = {"dashboard": ("vehicles",), "tornado": ("perturbations",),
             "perturb_diff": ("perturbations",), "perturb_lines": ("perturbations",),
-            "diff": ("bodies", "posture", "banked", "options"),
-            "overlay": ("bodies", "posture", "options")}.get(spec["type"], ())
+            "diff": (study_list(key),), "overlay": (study_list(key),)}.get(spec["type"], ())
     ids = list(spec["variants"])
     if spec["type"] == "dashboard":
         ids += [i for e in plan["vehicles"] for i in (e["base"], e["empty"]) if i]
@@ -232,8 +240,9 @@ def figure_tables(plan: dict, key: str, tables: dict) -> dict:
 
 def figure_groups(plan: dict, tables: dict) -> list[list[str]]:
     """The study figures' keys, grouped by what they read (the same variants in the same order
-    and the same tables), in plan order. One job draws a group: its figures always rerun
-    together, and each job spends about 0.4 s importing matplotlib before it draws."""
+    and the same tables), in plan order. One job draws a group: its figures read the same
+    files and the same plan lists (figure_job), so they rerun together, and each job spends
+    about 0.4 s importing matplotlib before it draws."""
     groups: dict[tuple, list[str]] = {}
     for spec in plan["study_figures"]:
         reads = (tuple(spec["variants"]),
