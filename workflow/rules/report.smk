@@ -25,7 +25,8 @@ VARIANT_FIGURE_FILES = [
     for v in REPORT_PLAN["figure_variants"]
     for f in _rp.variant_figures(v).values()
 ]
-STUDY_FIGURE_KEYS = [f["key"] for f in REPORT_PLAN["study_figures"]]
+STUDY_FIGURES = {f["key"]: f for f in REPORT_PLAN["study_figures"]}  # key -> spec
+STUDY_FIGURE_FILES = {k: f"results/figures/{f['file']}" for k, f in STUDY_FIGURES.items()}
 METRIC_VEHICLE_FILES = sorted({PLAN.variants[v].vehicle_file for v in REPORT_PLAN["metric_variants"]})
 REPORT_TABLES = {
     **STUDY_TABLES,
@@ -90,7 +91,7 @@ for _ids in VARIANT_FIGURE_GROUPS:
         output:
             maps=[
                 report(
-                    f"results/figures/{v}_maps.png",
+                    f"results/figures/{_rp.variant_figures(v)['maps']}",
                     caption="../../reports/captions/variant_maps.rst",
                     category="Contour maps",
                     labels={"variant": v, "figure": "contour maps"},
@@ -99,7 +100,7 @@ for _ids in VARIANT_FIGURE_GROUPS:
             ],
             charts=[
                 report(
-                    f"results/figures/{v}_chart.png",
+                    f"results/figures/{_rp.variant_figures(v)['chart']}",
                     caption="../../reports/captions/variant_chart.rst",
                     category="Characteristic charts",
                     labels={"variant": v, "figure": "characteristic chart"},
@@ -131,15 +132,13 @@ for _keys in STUDY_FIGURE_GROUPS:
         name:
             f"plot_study_{'_'.join(_keys)}"
         input:
-            maps=variant_outputs(
-                _rp.figure_job(REPORT_PLAN, _keys[0])["figure"]["variants"], ["map", "lines"]
-            ),
+            maps=variant_outputs(STUDY_FIGURES[_keys[0]]["variants"], ["map", "lines"]),
             tables=list(_tables.values()),
             code=FIGURE_CODE,
         output:
             figures=[
                 report(
-                    f"results/figures/study-{key}.png",
+                    STUDY_FIGURE_FILES[key],
                     caption="../../reports/captions/studies.rst",
                     category="Studies",
                     labels={"figure": key},
@@ -173,7 +172,7 @@ rule report:
             [REPORT_PLAN["torque_variant"]] if REPORT_PLAN["torque_variant"] else [], ["map"]
         ),
         figures=VARIANT_FIGURE_FILES
-        + [f"results/figures/study-{k}.png" for k in STUDY_FIGURE_KEYS],
+        + list(STUDY_FIGURE_FILES.values()),
         config=REPORT_CONFIG,
         vehicles=list(VEHICLE_FILES.values()),
         code=REPORT_CODE,
