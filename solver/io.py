@@ -197,26 +197,41 @@ def write_png(path, fig, palette: bool = True) -> None:
     to 256 colours without dithering: the figures are flat colour fields and lines, so this is
     lossless to the eye and makes an embedded report about three times smaller."""
     import matplotlib.pyplot as plt
-    from PIL import Image
 
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    buf = io.BytesIO()
-    # the palette path decodes this PNG at once: left uncompressed (the same pixels), it costs
-    # no zlib pass either way
-    fig.savefig(buf, format="png", metadata={"Software": None},
-                pil_kwargs={"compress_level": 0} if palette else None)
-    plt.close(fig)
     if not palette:
+        buf = io.BytesIO()
+        fig.savefig(buf, format="png", metadata={"Software": None})
+        plt.close(fig)
         write_bytes(path, buf.getvalue())
         return
-    buf.seek(0)
-    with Image.open(buf) as im:
-        q = im.convert("RGB").quantize(colors=256, method=Image.Quantize.MEDIANCUT,
-                                       dither=Image.Dither.NONE)
+    from PIL import Image
+
+    image = _figure_rgb(fig)
+    plt.close(fig)
+    q = image.quantize(colors=256, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE)
     out = io.BytesIO()
     q.save(out, format="PNG", optimize=True)
     write_bytes(path, out.getvalue())
+
+
+def _figure_rgb(fig):
+    """The figure's pixels as savefig draws them (at savefig.dpi, with the figure's own face
+    colour: the style's savefig.facecolor is 'auto' and its bbox 'standard'), taken from the
+    Agg canvas as a PIL image. This is the palette path's input: savefig would encode the same
+    pixels as a PNG only for them to be decoded again at once (about 15 ms a figure)."""
+    import matplotlib as mpl
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from PIL import Image
+
+    canvas = fig.canvas if isinstance(fig.canvas, FigureCanvasAgg) else FigureCanvasAgg(fig)
+    dpi = mpl.rcParams["savefig.dpi"]
+    fig.set_dpi(fig.dpi if dpi == "figure" else dpi)
+    canvas.draw()
+    size = canvas.get_width_height(physical=True)
+    rgba = Image.frombuffer("RGBA", size, canvas.buffer_rgba(), "raw", "RGBA", 0, 1)
+    return rgba.convert("RGB")
 
 
 def write_columns(path, columns: Mapping[str, Sequence], digits: int = MAP_DIGITS) -> None:

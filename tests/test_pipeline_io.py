@@ -169,6 +169,42 @@ def test_a_png_is_deterministic_and_written_whole(tmp_path):
     assert sorted(p.name for p in (tmp_path / "sub").iterdir()) == ["a.png", "b.png"]
 
 
+def test_the_palette_png_has_the_pixels_savefig_draws(tmp_path):
+    """write_png quantises the Agg canvas it draws at savefig.dpi; savefig's own PNG of the
+    same figure, quantised the same way, must give the same pixels (the style's layout engine,
+    contours, a colour bar, text and a legend included)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from PIL import Image
+
+    def figure():
+        fig, axes = plt.subplots(1, 2, figsize=(6.3, 2.7), layout="constrained")
+        x = np.linspace(0.0, 3.0, 40)
+        cs = axes[0].contourf(x, x, np.sin(x)[:, None] * np.cos(x), levels=9, cmap="RdBu_r")
+        fig.colorbar(cs, ax=axes[0], label="Δτ (N m)")
+        axes[1].plot(x, x**2, label="V$_c$")
+        axes[1].legend(loc="upper left")
+        fig.suptitle("φ10 = 41.3°")
+        return fig
+
+    with matplotlib.rc_context(fname=str(ROOT / "matplotlibrc")):
+        write_png(tmp_path / "a.png", figure())
+        fig = figure()
+        buf = io.BytesIO()
+        fig.savefig(buf, format="png", metadata={"Software": None})
+        plt.close(fig)
+    buf.seek(0)
+    with Image.open(buf) as im:
+        expected = im.convert("RGB").quantize(colors=256, method=Image.Quantize.MEDIANCUT,
+                                              dither=Image.Dither.NONE)
+    with Image.open(tmp_path / "a.png") as got:
+        assert got.size == expected.size == (693, 297)   # 6.3 x 2.7 in at savefig.dpi 110
+        assert np.array_equal(np.asarray(got.convert("RGB")),
+                              np.asarray(expected.convert("RGB")))
+
+
 def test_a_failed_write_leaves_the_old_file_and_no_temporary(tmp_path):
     path = tmp_path / "t.json"
     write_json(path, {"a": 1})

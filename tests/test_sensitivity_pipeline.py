@@ -1,5 +1,6 @@
 """The sensitivity study in the pipeline: config checks (in-process), chunking changes no
-result, and editing the sample size reruns only the Sobol' jobs (dry run)."""
+result, and editing the sample size reruns only the Sobol' jobs, the outputs no design (dry
+run)."""
 
 import copy
 import re
@@ -16,6 +17,7 @@ from workflow.lib.plan import build_plan
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "workflow/scripts"))
 import sensitivity_chunk  # noqa: E402
+import sensitivity_design  # noqa: E402
 import sensitivity_estimate  # noqa: E402
 
 SMALL = {"enabled": True, "base": "grand_king", "parameters": ["p", "m_r", "C_lambda_scale_r"],
@@ -108,11 +110,13 @@ def test_adding_chunks_changes_no_result(config, tmp_path):
     outputs = {}
     for chunks in (1, 3):
         plan = small_plan(config, chunks)
+        design = tmp_path / f"{chunks}_design.npy"
+        sensitivity_design.main({}, {"rows": design}, plan)
         paths = []
         for i in range(chunks):
             path = tmp_path / f"{chunks}_{i}.csv"
-            sensitivity_chunk.main({}, {"table": path}, {"design": plan["design"],
-                                                         "chunks": chunks, "index": i})
+            sensitivity_chunk.main({"design": design}, {"table": path},
+                                   {"design": plan["design"], "chunks": chunks, "index": i})
             paths.append(path)
         out = {k: tmp_path / f"{chunks}_{k}" for k in ("indices", "convergence", "summary")}
         sensitivity_estimate.main({"chunks": paths}, out, plan)
@@ -147,8 +151,14 @@ def test_editing_sample_size_or_envelope_reruns_only_those_jobs(tmp_path):
     assert dry_run_jobs(wd) == {}
     tiny["sensitivity"]["sample_size"] = 16
     config.write_text(yaml.safe_dump(tiny, sort_keys=False))
-    assert dry_run_jobs(wd) == {"sensitivity_chunk": "2", "sensitivity_estimate": "1"}
+    assert dry_run_jobs(wd) == {"sensitivity_design": "1", "sensitivity_chunk": "2",
+                                "sensitivity_estimate": "1"}
     tiny["sensitivity"]["sample_size"] = 8
+    tiny["sensitivity"]["outputs"] = ["phi10"]     # the same design rows, fewer outputs
+    config.write_text(yaml.safe_dump(tiny, sort_keys=False))
+    assert dry_run_jobs(wd) == {"sensitivity_chunk": "2", "sensitivity_estimate": "1",
+                                "sensitivity_morris": "1", "sensitivity_tornado": "1"}
+    tiny["sensitivity"]["outputs"] = SMALL["outputs"]
     tiny["placement"]["envelope"]["z"] = [0.25, 0.6]
     config.write_text(yaml.safe_dump(tiny, sort_keys=False))
     assert dry_run_jobs(wd) == {"placement_sweep": "1", "placement_figures": "1"}

@@ -69,6 +69,7 @@ def test_the_chapter_renders_from_the_study_outputs(tmp_path):
     import placement_figures
     import placement_sweep
     import sensitivity_chunk
+    import sensitivity_design
     import sensitivity_estimate
     import sensitivity_figures
     import sensitivity_screening
@@ -92,7 +93,9 @@ def test_the_chapter_renders_from_the_study_outputs(tmp_path):
     s, f, p = results / "sensitivity", results / "figures", results / "placement"
     for folder in (s, f / "sensitivity", f / "placement", p):
         folder.mkdir(parents=True, exist_ok=True)
-    sensitivity_chunk.main({}, {"table": s / "c.csv"}, {**sens, "index": 0})
+    sensitivity_design.main({}, {"rows": s / "design.npy"}, sens)
+    sensitivity_chunk.main({"design": s / "design.npy"}, {"table": s / "c.csv"},
+                           {**sens, "index": 0})
     sensitivity_estimate.main({"chunks": [s / "c.csv"]},
                               {k: s / f"{k}.{'json' if k == 'summary' else 'csv'}"
                                for k in ("indices", "convergence", "summary")}, sens)

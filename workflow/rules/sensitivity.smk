@@ -42,8 +42,35 @@ SENSITIVITY_TARGETS = (
 )
 
 
+# The design's own parameters only: editing the outputs or the vehicle reruns the chunks, not
+# the design.
+SENS_DESIGN_KEYS = ("bounds", "sample_size", "seed")
+
+
+rule sensitivity_design:
+    input:
+        solver=SOLVER_SOURCES,
+        code="workflow/scripts/sensitivity_design.py",
+    output:
+        rows="results/sensitivity/design.npy",
+    params:
+        design={k: SENSITIVITY.get("design", {}).get(k) for k in SENS_DESIGN_KEYS},
+    conda:
+        ENV
+    log:
+        "results/logs/sensitivity/design.log",
+    priority: LONG_JOBS_PRIORITY + 1  # the chunks wait for it
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    script:
+        "../scripts/sensitivity_design.py"
+
+
 rule sensitivity_chunk:
     input:
+        design="results/sensitivity/design.npy",
         vehicle=SENSITIVITY.get("design", {}).get("vehicle_file", []),
         solver=SOLVER_SOURCES,
         code="workflow/scripts/sensitivity_chunk.py",

@@ -1,4 +1,5 @@
-"""One chunk of the Saltelli design: rows [start, stop) of [A; B; AB] solved in one batch.
+"""One chunk of the Saltelli design: rows [start, stop) of [A; B; AB] (the design job's file)
+solved in one batch.
 
 Every row is a vehicle solved on its own (the batched solver's rows do not depend on their
 batch), so how the rows are chunked changes no value. Values are written with 17 significant
@@ -19,12 +20,6 @@ from solver.io import write_columns  # noqa: E402
 from solver.vehicle import load_vehicle  # noqa: E402
 
 
-def design(params):
-    """The stacked design rows of the study (deterministic in bounds, size and seed)."""
-    return sa.design_rows(*sa.sobol_design(params["bounds"], params["sample_size"],
-                                           params["seed"]))
-
-
 def evaluate(params, rows):
     base = load_vehicle(params["vehicle_file"])
     out = sa.vehicle_outputs(base, params["names"], rows, outputs=params["outputs"],
@@ -33,7 +28,7 @@ def evaluate(params, rows):
 
 
 def main(inputs, outputs, params):
-    rows = design(params["design"])
+    rows = np.load(inputs["design"], allow_pickle=False)
     start, stop = sa.chunk_slice(len(rows), params["chunks"], int(params["index"]))
     out = evaluate(params["design"], rows[start:stop])
     write_columns(outputs["table"], {"row": np.arange(start, stop), **out}, digits=17)

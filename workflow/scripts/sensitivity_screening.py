@@ -7,7 +7,6 @@ import sys
 from pathlib import Path
 
 import numpy as np
-from scipy.stats import qmc
 
 ROOT = Path(os.getcwd()) if "snakemake" in globals() else Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
@@ -27,6 +26,8 @@ def _outputs(params, base, values):
 
 
 def morris(params, base):
+    from scipy.stats import qmc  # here, not at the top: the tornado job needs no scipy.stats
+
     names, bounds = params["names"], np.asarray(params["bounds"], dtype=float)
     d, r = len(names), params["trajectories"]
     points, order, signs, delta = sa.morris_design(d, r, params["levels"], params["seed"])
