@@ -30,6 +30,7 @@ bench: $(STAMP)
 	$(BIN)/python benchmarks/cli_bench.py
 	$(BIN)/python benchmarks/sensitivity_bench.py
 	bash benchmarks/pipeline_bench.sh
+	$(BIN)/python benchmarks/pipeline_jobs.py
 
 clean:
 	rm -rf results .snakemake
