@@ -156,7 +156,8 @@ def variant_figure_groups(plan: dict) -> list[list[str]]:
 def study_figures(plan: dict) -> list[dict]:
     """Every study figure: {'key', 'file' (under results/figures/), 'type', 'variants'}, drawn
     from the variants it lists (plus the tables its type reads), by one job with the figures
-    that read the same (figure_groups)."""
+    that read the same (figure_groups). A diff or overlay figure also names the plan list of
+    its own variants ('own_list')."""
     figs = []
 
     def add(key, typ, variants, **extra):
@@ -175,18 +176,19 @@ def study_figures(plan: dict) -> list[dict]:
     for study in ("bodies", "posture"):
         ids = plan[study]
         if ids:
-            add(f"{study}_diff", "diff", ids + [plan["bases"][i] for i in ids])
-            add(f"{study}_lines", "overlay", ids + [plan["bases"][i] for i in ids])
+            add(f"{study}_diff", "diff", ids + [plan["bases"][i] for i in ids], own_list=study)
+            add(f"{study}_lines", "overlay", ids + [plan["bases"][i] for i in ids],
+                own_list=study)
     if plan["posture"]:
         add("posture_speed", "posture_speed", [], tables=["posture", "validation"])
     if plan["banked"]:
         main = plan["main_bank"]
-        add("bank_diff", "diff", plan["banked"] + [plan["bases"][main]])
+        add("bank_diff", "diff", plan["banked"] + [plan["bases"][main]], own_list="banked")
         add("bank_sweep", "bank_sweep", [], tables=["camber"])
     if plan["options"]:
         ids = plan["options"] + [plan["bases"][i] for i in plan["options"]]
-        add("options_diff", "diff", ids)
-        add("options_lines", "overlay", ids)
+        add("options_diff", "diff", ids, own_list="options")
+        add("options_lines", "overlay", ids, own_list="options")
     if plan["torque_variant"]:
         add("torque_parts", "torque_parts", [plan["torque_variant"]])
     add("validation_parity", "parity", [], tables=["validation"])
@@ -208,20 +210,13 @@ def job_plan(plan: dict, ids, keep=()) -> dict:
     return out
 
 
-def study_list(key: str) -> str:
-    """The plan list of a diff or overlay figure's own variants, from its key."""
-    for prefix, name in (("bodies", "bodies"), ("posture", "posture"), ("bank", "banked")):
-        if key.startswith(prefix):
-            return name
-    return "options"
-
-
 def figure_job(plan: dict, key: str) -> dict:
     """The plan slice of one study figure (its spec included as `figure`)."""
     spec = next(f for f in plan["study_figures"] if f["key"] == key)
     keep = {"dashboard": ("vehicles",), "tornado": ("perturbations",),
             "perturb_diff": ("perturbations",), "perturb_lines": ("perturbations",),
-            "diff": (study_list(key),), "overlay": (study_list(key),)}.get(spec["type"], ())
+            "diff": (spec.get("own_list"),),
+            "overlay": (spec.get("own_list"),)}.get(spec["type"], ())
     ids = list(spec["variants"])
     if spec["type"] == "dashboard":
         ids += [i for e in plan["vehicles"] for i in (e["base"], e["empty"]) if i]

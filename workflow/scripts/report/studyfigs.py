@@ -14,7 +14,6 @@ from solver.io import read_table, write_png
 from . import data as rd
 from . import metric_charts, rv_plane, validation_charts
 from .metrics_table import metric_table_index
-from .plan import study_list
 
 # The differences each comparison study shows, and the smallest colour limit (so that a
 # study whose changes are all tiny is not drawn as if they were large).
@@ -106,7 +105,7 @@ def perturb_lines(results, plan, spec, tables):
 
 def _study_ids(plan, spec):
     """The study's own variants (not the bases) in plan order."""
-    return plan[study_list(spec["key"])]
+    return plan[spec["own_list"]]
 
 
 def diff(results, plan, spec, tables):
