@@ -18,10 +18,19 @@ report: $(STAMP)
 # Two pytest workers, one per core: the Slurm tests' waiting overlaps the CPU-bound tests.
 # --dist loadfile keeps each test file in one worker, so a module's fixtures (the Slurm cluster,
 # which owns /etc/slurm/slurm.conf) are built once; a session fixture (the tiny run) once per worker.
+# The golden tests (numbers stored on another machine) run again under numpy's other float64 code
+# paths: without AVX-512 (the path of an AVX2-only CPU) and at the x86-64-v2 baseline. Naming a
+# feature the CPU lacks is harmless, so this runs the same on any x86-64 machine.
+NUMPY_PATHS := "X86_V4 AVX512_ICL AVX512_SPR" "X86_V3 X86_V4 AVX512_ICL AVX512_SPR"
+
 test: $(STAMP)
 	$(BIN)/ruff check .
 	$(BIN)/snakemake --lint
 	$(BIN)/python -m pytest -q -n 2 --dist loadfile
+	for features in $(NUMPY_PATHS); do \
+	    NPY_DISABLE_CPU_FEATURES="$$features" $(BIN)/python -m pytest -q -p no:xdist -m golden \
+	        || exit 1; \
+	done
 
 # Every figure of issue 10, each with its ratio to the base commit (BASE_REF), and issue 9's
 # sensitivity budget, in one run.

@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from solver import InputError, Vehicle, load_vehicle, solve, vehicle_from_mapping
+from solver.solve import TOLERANCE
 from solver.states import REASONS
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -40,7 +41,18 @@ def _mass(vehicle):
     return vehicle.params["m_f"] + vehicle.rear.mass
 
 
-# ------------------------------------------------------------------ aero off: bit for bit
+# ------------------------------------------------------------------ aero off
+# states_off.json holds the states of the solver before issue 14, made on another machine.
+# numpy's vectorised sin/cos/arctan take different code paths by CPU (AVX-512 or not) and libm,
+# a few ulps apart; a Newton solve carries those ulps into its last step, so the same converged
+# state differs between machines by round-off times the Jacobian's conditioning: measured at most
+# 4.3e-12 relative (field residual excluded) between this file and the AVX-512 and AVX2 code
+# paths of one machine. STORED_RTOL leaves a margin of 20 over that and is still six orders below
+# what any change of a term of the balances moves (1e-6 and up). The residual itself is round-off
+# noise (it differs by per cent between code paths), so it is checked against the tolerance the
+# solve was asked for, not against the stored number. Bit-identity is asserted only between two
+# computations in this process (keys absent against keys written as zero).
+STORED_RTOL = 1e-10
 REFERENCE = json.loads((Path(__file__).with_name("quasi_steady") / "states_off.json")
                        .read_text(encoding="utf-8"))
 import importlib.util  # noqa: E402
@@ -56,24 +68,67 @@ def _reference_cases():
             for i, s in enumerate(REFERENCE["states"])]
 
 
-@pytest.mark.parametrize("index", _reference_cases())
-@pytest.mark.parametrize("explicit", [False, True], ids=["keys-absent", "keys-zero"])
-def test_without_air_and_acceleration_bit_identical(index, explicit):
-    """With CxA = CzA = 0 (absent, or written as 0 with a pressure centre) and a_x = 0, every
-    field of every state is the same float, bit for bit, as the solver before issue 14."""
-    case = REFERENCE["states"][index]
+def _stored(text):
+    """A stored cell: a float's repr (nan and inf included), a bool, or a label."""
+    try:
+        return float(text)
+    except ValueError:
+        return {"True": True, "False": False, "None": None}.get(text, text.strip("'"))
+
+
+def _off_states(case, explicit):
     params = dict(REFERENCE["vehicles"][case["vehicle"]])
     if explicit:
         params.update(CxA=0.0, CzA=0.0, b_a=0.5, h_a=0.9)
     vehicle = Vehicle(params=params, source="reference")
-    inputs = make_states_off.CASES[case["case"]]
     extra = {"accel_mps2": 0.0} if explicit else {}
-    table = solve(vehicle, **inputs, **make_states_off.OPTIONS[case["options"]], **extra).table()
+    return solve(vehicle, **make_states_off.CASES[case["case"]],
+                 **make_states_off.OPTIONS[case["options"]], **extra).table()
+
+
+def _cells(table, key):
+    return [x.item() if hasattr(x, "item") else x for x in table[key]]
+
+
+@pytest.mark.golden
+@pytest.mark.parametrize("index", _reference_cases())
+def test_without_air_and_acceleration_matches_the_stored_states(index):
+    """With no air and a_x = 0, every state equals the stored state of the solver before issue
+    14: labels and flags exactly, floats to STORED_RTOL of the field's largest value in the case,
+    the residual within the solve's tolerance."""
+    case = REFERENCE["states"][index]
+    table = _off_states(case, explicit=False)
     for key in REFERENCE["fields"]:
-        got = [repr(x.item() if hasattr(x, "item") else x) for x in table[key]]
-        assert got == case["values"][key], key
+        want = [_stored(text) for text in case["values"][key]]
+        got = _cells(table, key)
+        assert len(got) == len(want), key
+        if not all(isinstance(w, float) for w in want):
+            assert [repr(g) for g in got] == case["values"][key], key
+            continue
+        want = np.array(want)
+        got = np.array(got, dtype=float)
+        np.testing.assert_array_equal(np.isfinite(got), np.isfinite(want), err_msg=key)
+        finite = np.isfinite(want)
+        if key == "residual":
+            assert np.all((got[finite] <= TOLERANCE) == (want[finite] <= TOLERANCE)), key
+            continue
+        scale = np.max(np.abs(want[finite]), initial=0.0)
+        np.testing.assert_allclose(got[finite], want[finite], rtol=0,
+                                   atol=STORED_RTOL * scale, err_msg=key)
+        np.testing.assert_array_equal(got[~finite], want[~finite], err_msg=key)
+
+
+@pytest.mark.parametrize("index", _reference_cases())
+def test_air_and_acceleration_written_as_zero_bit_identical(index):
+    """CxA = CzA = 0 written with a pressure centre and a_x = 0 given: every field of every state
+    is the same float, bit for bit, as with the keys absent, both computed here."""
+    case = REFERENCE["states"][index]
+    absent = _off_states(case, explicit=False)
+    zero = _off_states(case, explicit=True)
+    for key in REFERENCE["fields"]:
+        assert [repr(x) for x in _cells(zero, key)] == [repr(x) for x in _cells(absent, key)], key
     for key in ("tau_aerodynamic", "tau_acceleration", "drag_N", "lift_N", "accel_mps2"):
-        assert np.all(np.asarray(table[key]) == 0.0), key
+        assert np.all(np.asarray(zero[key]) == 0.0), key
 
 
 def test_whipple_limit_unchanged():

@@ -44,6 +44,7 @@ def _cases():
     return [pytest.param(v, o, id=f"{v}-{o}") for v, o in keys]
 
 
+@pytest.mark.golden
 @pytest.mark.parametrize(("vid", "label"), _cases())
 def test_fast_solver_reproduces_the_reference_states(vid, label):
     vehicle = _vehicle(vid)
