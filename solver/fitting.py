@@ -59,6 +59,12 @@ class FitResult:
                                                  self.at_bound, strict=True)]
 
 
+def singular_rtol(diff_step):
+    """The smallest singular value, over the largest, that a forward-difference Jacobian with
+    relative step `diff_step` resolves."""
+    return 100.0 * np.finfo(float).eps / diff_step
+
+
 def fit_least_squares(residuals, x0, lower, upper, names, diff_step=1e-6) -> FitResult:
     """Minimise sum(residuals(x)^2) within bounds; intervals and identifiability at the optimum.
 
@@ -79,12 +85,18 @@ def fit_least_squares(residuals, x0, lower, upper, names, diff_step=1e-6) -> Fit
     with np.errstate(divide="ignore", invalid="ignore"):
         Jn = J / np.where(norms > 0, norms, 1.0)
         sv = np.linalg.svd(Jn, compute_uv=False)
-        singular = norms.min() == 0 or sv[-1] <= sv[0] * 1e-12
+        # A forward difference with relative step diff_step carries a relative error of about
+        # eps / diff_step in every column, so a singular value below a hundred times that, over
+        # the largest, cannot be told from zero: two columns equal up to round-off then count
+        # as singular on any CPU, whatever the round-off happens to leave (1e-10 or 1e-16).
+        singular = norms.min() == 0 or sv[-1] <= sv[0] * singular_rtol(diff_step)
         if not singular:
             try:
                 cov_n = np.linalg.inv(Jn.T @ Jn) * s2
             except np.linalg.LinAlgError:
                 singular = True
+            else:
+                singular = not np.all(np.diag(cov_n) > 0)
         condition = float(np.inf if singular else sv[0] / sv[-1])
         if singular:
             cov = np.full((n, n), np.inf)

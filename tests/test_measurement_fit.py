@@ -69,6 +69,7 @@ def test_n0_and_camber_stiffness_are_strongly_correlated_in_circle_tests(fits):
     assert any("N0 and C_phi_f" in w for w in fit.warnings)
 
 
+@pytest.mark.golden
 def test_perfectly_correlated_parameters_get_the_identifiability_warning():
     x = np.linspace(0.0, 1.0, 30)
     y = 3.0 * x + np.random.default_rng(1).normal(0, 0.01, x.size)
