@@ -130,7 +130,7 @@ def one_by_one(count=400):
     """scipy.optimize.root (hybr) on the roll-radius residuals, state by state, for scale."""
     from scipy.optimize import root
 
-    from solver.batch import kernel_constants
+    from solver.constants import kernel_constants
     from solver.geometry import steer_from_kinematic
     from solver.solve import _Problem
 

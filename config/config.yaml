@@ -1,4 +1,4 @@
-# Every study of the pipeline, as data (SPEC section 3, issue 3).
+# Every study of the pipeline, as data (docs/MODEL.md §11, issue 3).
 # Grids are "start:stop:step" strings, both ends included.
 # Checked against workflow/schemas/config.schema.yaml before any job runs.
 
@@ -9,7 +9,7 @@ maps:
   roll_deg: "0:30:0.5"          # thesis appendix B
   radius_m: "5:300:5"
   chart_speed_kmh: [0, 120]     # speed axis of the charts (the thesis plots km/h)
-  # Model options every study runs with (SPEC section 5); the `options` study adds the others.
+  # Model options every study runs with (docs/MODEL.md §8); the `options` study adds the others.
   geometry: exact
   equations: printed
 
@@ -18,12 +18,12 @@ maps:
 line_radii_m: [50, 150]
 comparison_radii_m: [10, 50, 150]
 
-# SPEC 3.1: every vehicle file, with rider and, where the file has a rider block (m_b), empty.
+# docs/MODEL.md §11.2: every vehicle file, with rider and, where it has a rider block (m_b), empty.
 comparison:
   enabled: true
   empty: true
 
-# SPEC 3.2 / thesis 4-3: one parameter at a time on the base vehicle.
+# docs/MODEL.md §11.3 / thesis 4-3: one parameter at a time on the base vehicle.
 perturbation:
   enabled: true
   base: grand_king
@@ -33,7 +33,7 @@ perturbation:
   extra_factors:
     a_n: [0.5, 1.5]
 
-# SPEC 3.3 / thesis 5-2: EV and hybrids built from the GTR by body edits.
+# docs/MODEL.md §11.4 / thesis 5-2: EV and hybrids built from the GTR by body edits.
 # x forward from the rear contact point, y to the right, z above the ground (m); masses kg.
 # The thesis states only the battery (4 kg each) and hub-motor (15.5 kg) masses; every other
 # number below is an assumption for a 125 cc scooter, with its rationale.
@@ -89,7 +89,7 @@ powertrain:
       add: [hub_motor]
       batteries: trunk
 
-# SPEC 3.4 / thesis 5-3: the rider's upper body rotates about the hip.
+# docs/MODEL.md §11.5 / thesis 5-3: the rider's upper body rotates about the hip.
 posture:
   enabled: true
   base: grand_king
@@ -103,7 +103,7 @@ posture:
     lean_in_15: {label: "Rider leaning 15 deg into the turn", pitch_deg: 0, lean_deg: 15}
     lean_out_15: {label: "Rider leaning 15 deg out of the turn", pitch_deg: 0, lean_deg: -15}
 
-# SPEC 3.5 / thesis 5-4: banked road (positive = toward the turn centre).
+# docs/MODEL.md §11.6 / thesis 5-4: banked road (positive = toward the turn centre).
 camber:
   enabled: true
   base: grand_king
@@ -113,7 +113,7 @@ camber:
   # road banked toward the centre need roll < 0 (thesis Table 5-9: region I' from -10 deg).
   roll_deg: "-15:30:0.5"
 
-# SPEC section 5: the other model options, shown on these vehicles.
+# docs/MODEL.md §11.7: the other model options, shown on these vehicles.
 options:
   enabled: true
   vehicles: [grand_king]
@@ -121,7 +121,7 @@ options:
     - {geometry: thesis, equations: printed}
     - {geometry: thesis, equations: appendix}
 
-# Diagnostic for the validation chapter (SPEC section 7): every flat-road variant re-run with the
+# Validation-chapter diagnostic (docs/MODEL.md §8.3): every flat-road variant re-run with the
 # appendix program's choices, including its rear tyre inversion with the front D0 (`Dyr/D0f`),
 # N0 recalibrated on the same single published case. Never used for the studies above.
 reproduction:

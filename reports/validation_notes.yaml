@@ -29,7 +29,7 @@ causes:
     quantity: roll_*
   text: >-
     Roll convention: the thesis's I' range starts at negative roll (−10°), which only makes sense with
-    roll measured from the vertical; following SPEC §3.5 we measure roll from the road normal, so our
+    roll measured from the vertical; following Fig. 5-17 of the thesis we measure roll from the road normal, so our
     roll ranges on a banked road are offset by the bank angle.
 - cause: 'The δ0 line lies lower: the front/rear slip balance'
   match:
@@ -100,7 +100,7 @@ causes:
   - source: Table 5-9
   text: >-
     The banked-road regions inherit the flat road's low δ0 line and the position of its τ0 line (see the
-    items above); on top, our roll is measured from the road normal (SPEC §3.5), the thesis's apparently
+    items above); on top, our roll is measured from the road normal (as Fig. 5-17 of the thesis defines it), Table 5-9's apparently
     from the vertical, which offsets the roll ranges by the bank angle, and the signs 'mixed' on the δ0
     and ξ1 lines and in I′ mean the torque changes sign along them here. TODO: not checked row by row.
 - cause: 'Torque direction: a mean over the whole map'

@@ -79,21 +79,46 @@ def rotated_about(body, pivot, rotation):
     return Body(body.mass, tuple(float(c) for c in com), _tuple(tensor), body.name)
 
 
-def physical_problems(body, tol=1e-9):
-    """Why a body cannot exist (empty list if it can): SPEC section 6's checks."""
+# the problem codes of body_problems that concern the inertia tensor alone
+INERTIA_CODES = ("inertia_not_positive_definite", "inertia_triangle_inequality")
+TENSOR_TOL = 1e-9     # kg m^2: the smallest principal moment must exceed it
+
+
+def classify_moments(moments, allowance=0.0, tol=TENSOR_TOL):
+    """(not positive definite, violates the triangle inequality) of ascending principal
+    moments (..., 3), elementwise: the one tensor test of bodies, vehicle files and batches
+    (solver.vehicle_rules). A violation up to `allowance` of the largest moment passes."""
+    a, b, c = moments[..., 0], moments[..., 1], moments[..., 2]
+    not_definite = ~(a > tol)
+    triangle = ~not_definite & (a + b < c - tol * np.maximum(c, 1.0) - allowance * c)
+    return not_definite, triangle
+
+
+def body_problems(body, tol=TENSOR_TOL):
+    """Why a body cannot exist, as (code, text) pairs (empty if it can): it needs a positive
+    mass, a centre of mass above the ground and a positive-definite inertia tensor whose
+    principal moments obey the triangle inequality."""
     problems = []
     if not body.mass > 0:
-        problems.append(f"mass {body.mass:.4g} kg is not positive")
+        problems.append(("mass_not_positive", f"mass {body.mass:.4g} kg is not positive"))
     if not -body.com[2] > 0:
-        problems.append(f"centre-of-mass height {-body.com[2]:.4g} m is not above the ground")
+        problems.append(("com_below_ground", f"centre-of-mass height {-body.com[2]:.4g} m is "
+                                             "not above the ground"))
     tensor = body.inertia_array
     moments = np.linalg.eigvalsh(0.5 * (tensor + tensor.T))
-    if moments[0] <= tol:
-        problems.append(f"inertia tensor is not positive definite (principal moments "
-                        f"{', '.join(f'{m:.4g}' for m in moments)} kg m^2)")
-    else:
+    not_definite, triangle = classify_moments(moments, tol=tol)
+    if not_definite:
+        problems.append(("inertia_not_positive_definite",
+                         f"inertia tensor is not positive definite (principal moments "
+                         f"{', '.join(f'{m:.4g}' for m in moments)} kg m^2)"))
+    elif triangle:
         a, b, c = moments
-        if a + b < c - tol * max(c, 1.0):
-            problems.append(f"principal moments {a:.4g}, {b:.4g}, {c:.4g} kg m^2 violate the "
-                            "triangle inequality")
+        problems.append(("inertia_triangle_inequality",
+                         f"principal moments {a:.4g}, {b:.4g}, {c:.4g} kg m^2 violate the "
+                         "triangle inequality"))
     return problems
+
+
+def physical_problems(body, tol=TENSOR_TOL):
+    """Why a body cannot exist (empty list if it can), as text: see `body_problems`."""
+    return [text for _, text in body_problems(body, tol)]

@@ -1,6 +1,8 @@
 """Command line: `python -m solver state ...` prints one state as JSON, `map` writes a grid.
 
 Bad input gives one line on stderr naming what and where, exit code 2, and no output file.
+Each warning of the vehicle (a value outside its usual range: `Vehicle.warnings`) is one line
+`warning: <file>: key ...` on stderr, and the command runs on.
 """
 
 from __future__ import annotations
@@ -17,6 +19,7 @@ import numpy as np
 from .errors import InputError
 from .geometry import GEOMETRIES
 from .grids import grid_count, grid_values
+from .heap import keep_freed_heap
 from .io import atomic_binary, format_columns_utf8, header_line
 from .quasi_steady import AIR_DENSITY_KG_M3
 from .solve import EQUATIONS, Options
@@ -205,9 +208,12 @@ def _map(args, vehicle):
 
 
 def main(argv=None):
+    keep_freed_heap()
     try:
         args = build_parser().parse_args(argv)
         vehicle = load_vehicle(args.vehicle)
+        for warning in vehicle.warnings:   # unusual values: the run goes on, the user is told
+            print(f"warning: {warning}", file=sys.stderr)
         with np.errstate(all="ignore"):     # invalid states are reported, not warned about
             (_state if args.command == "state" else _map)(args, vehicle)
     except InputError as exc:

@@ -296,3 +296,12 @@ def quasi_steady_torque_parts(c, geom, pl, s, accel, bal):
         arm_G = tuple(a - b for a, b in zip(pl.r_gf, pl.r_q, strict=True))
         parts["acceleration"] = -_dot(u, _cross(arm_G, (-c["m_f"] * accel, 0.0, 0.0))) + zeros
     return parts
+
+
+def with_brake_split(bal, geom, pl, brake):
+    """The balance with the front share `brake` (per row) of the net longitudinal force."""
+    k, (y4, c4) = quasi_steady.split_column(geom, pl, brake)
+    rows = list(bal.rows)
+    rows[1] = rows[1][:4] + (y4,) + rows[1][5:]
+    rows[5] = rows[5][:4] + (c4,) + rows[5][5:]
+    return Balance(rows=tuple(rows), rhs=bal.rhs), k

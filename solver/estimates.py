@@ -26,6 +26,7 @@ class Rule:
     formula: str          # for the report
     factor: float
     source: str
+    needs: tuple = ()     # the keys the rule reads (an estimated one stands for its own needs)
 
     def value(self, p: dict) -> float:
         return _RULES[self.key](p, self.factor)
@@ -61,25 +62,63 @@ _RULES = {
 
 # order matters: I_wr uses I_wf
 RULES = (
-    Rule("I_xr", "m_r (0.61 h_r)^2", 0.61, THESIS_TABLES),
-    Rule("I_yr", "m_r (0.35 p)^2", 0.35, THESIS_TABLES),
-    Rule("I_zr", "m_r (0.23 p)^2", 0.23, THESIS_TABLES),
+    Rule("I_xr", "m_r (0.61 h_r)^2", 0.61, THESIS_TABLES, ("m_r", "h_r")),
+    Rule("I_yr", "m_r (0.35 p)^2", 0.35, THESIS_TABLES, ("m_r", "p")),
+    Rule("I_zr", "m_r (0.23 p)^2", 0.23, THESIS_TABLES, ("m_r", "p")),
     Rule("I_xzr", "0 (the tabled products change sign from machine to machine)", 0.0,
          THESIS_TABLES),
-    Rule("I_xf", "m_f (1.07 r_f)^2", 1.07, THESIS_TABLES),
-    Rule("I_yf", "m_f (1.12 r_f)^2", 1.12, THESIS_TABLES),
-    Rule("I_zf", "m_f (0.47 r_f)^2", 0.47, THESIS_TABLES),
-    Rule("I_wf", "0.43 m_f r_f^2 (a ring of 43 % of the front mass)", 0.43, THESIS_TABLES),
+    Rule("I_xf", "m_f (1.07 r_f)^2", 1.07, THESIS_TABLES, ("m_f", "r_f")),
+    Rule("I_yf", "m_f (1.12 r_f)^2", 1.12, THESIS_TABLES, ("m_f", "r_f")),
+    Rule("I_zf", "m_f (0.47 r_f)^2", 0.47, THESIS_TABLES, ("m_f", "r_f")),
+    Rule("I_wf", "0.43 m_f r_f^2 (a ring of 43 % of the front mass)", 0.43, THESIS_TABLES,
+         ("m_f", "r_f")),
     Rule("I_wr", "1.2 (I_wf / r_f^2) r_r^2 (a ring 1.2 times the front wheel's mass)", 1.2,
-         THESIS_TABLES),
+         THESIS_TABLES, ("I_wf", "r_f", "r_r")),
     Rule("e_f", "0.5 (r_f sin(caster) - a_n): half way from the axis to the front axle", 0.5,
-         THESIS_TABLES),
+         THESIS_TABLES, ("r_f", "epsilon_deg", "a_n")),
     Rule("l_z", "0.59 (h_q - r_f) / cos(caster): 59 % of the axis from Q to axle height", 0.59,
-         THESIS_TABLES),
+         THESIS_TABLES, ("h_q", "r_f", "epsilon_deg")),
 )
 ESTIMABLE = tuple(r.key for r in RULES)
-# what each rule needs from the file (an estimate never rests on a missing key)
-NEEDS = ("m_f", "m_r", "p", "a_n", "epsilon_deg", "r_f", "r_r", "h_r", "h_q")
+# what the rules need from the file, all of them (an estimate never rests on a missing key)
+NEEDS = tuple(dict.fromkeys(k for r in RULES for k in r.needs if k not in ESTIMABLE))
+
+
+def wanted_rules(data: dict) -> tuple:
+    """The rules a mapping asks for: its estimable keys left out or written `estimate`."""
+    return tuple(r for r in RULES if data.get(r.key, ESTIMATE) == ESTIMATE)
+
+
+def needed_by(data: dict) -> dict:
+    """key of the file -> the estimated keys whose rules need it (directly, or through an
+    estimated key they read, as I_wr reads I_wf)."""
+    wanted = wanted_rules(data)
+    estimated = {r.key for r in wanted}
+    rules = {r.key: r for r in RULES}
+    out = {}
+
+    def reads(rule, seen=()):
+        for key in rule.needs:
+            if key in estimated and key not in seen:
+                yield from reads(rules[key], (*seen, key))
+            else:
+                yield key
+
+    for rule in wanted:
+        for key in reads(rule):
+            out.setdefault(key, [])
+            if rule.key not in out[key]:
+                out[key].append(rule.key)
+    return {k: tuple(v) for k, v in out.items()}
+
+
+def check_markers(data: dict, source="<memory>") -> None:
+    """Only an estimable key may be written `estimate` (InputError naming the key)."""
+    for key, value in data.items():
+        if value == ESTIMATE and key not in ESTIMABLE:
+            raise InputError(f"{source}: key {key!r}: value 'estimate' cannot be estimated; "
+                             f"expected a number (only {', '.join(ESTIMABLE)} can be estimated)",
+                             code="not_estimable", keys=(key,))
 
 
 def fill_estimates(data: dict, source="<memory>"):
@@ -89,17 +128,16 @@ def fill_estimates(data: dict, source="<memory>"):
     set to `estimate` is an error. Records: {"key", "value", "rule", "source"}."""
     if not isinstance(data, dict):
         return data, ()
-    for key, value in data.items():
-        if value == ESTIMATE and key not in ESTIMABLE:
-            raise InputError(f"{source}: key {key!r}: value 'estimate' cannot be estimated; "
-                             f"expected a number (only {', '.join(ESTIMABLE)} can be estimated)")
-    wanted = [r for r in RULES if data.get(r.key, ESTIMATE) == ESTIMATE]
+    check_markers(data, source)
+    wanted = wanted_rules(data)
     if not wanted:
         return data, ()
     missing = [k for k in NEEDS if not isinstance(data.get(k), (int, float))
                or isinstance(data.get(k), bool)]
     if missing:
-        return data, ()         # the schema then names the missing key (no guess built on it)
+        # solver.vehicle checks the written keys first and names a missing one (no estimate is
+        # built on it); a caller of this function alone gets the mapping back unfilled
+        return data, ()
     out = dict(data)
     records = []
     for rule in wanted:

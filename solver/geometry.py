@@ -1,6 +1,6 @@
 """Configuration of the rolled, steered vehicle: contact points, centres of mass, orientations.
 
-Two placements (SPEC section 5):
+Two placements (docs/MODEL.md §4):
 - ``thesis``: equations (3.1)-(3.12) and (3.19)-(3.25) as printed, pitch mu = 0 (3.9);
 - ``exact``: proper rotations - roll about the rear crown centre line, pitch mu found so the
   front torus touches the ground, steer about the steering axis.
@@ -11,7 +11,7 @@ All positions are relative to the rear contact point P_r, in the rotating road f
 The solver evaluates this thousands of times over large batches, so everything is written out
 on component arrays: a vector is a tuple (x, y, z) of arrays, an orientation the tuple of its
 three columns, and the rotations (roll about X1, pitch about Y1, steer about the steering axis)
-are multiplied out by hand. Vehicle constants come from `solver.batch.kernel_constants` and may
+are multiplied out by hand. Vehicle constants come from `solver.constants.kernel_constants` and may
 themselves be arrays (a batch of vehicles). `Geometry` also offers the stacked (n, 3) and
 (n, 3, 3) arrays for callers that want them.
 """
@@ -21,6 +21,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+
+from .constants import kernel_constants, kernel_constants_from_params
 
 GEOMETRIES = ("thesis", "exact")
 PITCH_TOL = 1e-13          # m: height of the front contact above the road after the pitch solve
@@ -150,39 +152,8 @@ def _contact_offset(c, sp, cp, sd, cd):
 
 def contact_offset(phi, delta, v):
     """Front contact relative to the rear one, (Delta X, Delta Y) of (3.1)-(3.7)."""
-    from .batch import kernel_constants_from_params
     c = kernel_constants_from_params(v)
     return _contact_offset(c, np.sin(phi), np.cos(phi), np.sin(delta), np.cos(delta))
-
-
-def front_com_upright(v):
-    """G_f upright from Q, e_f and l_z (SPEC decision): (forward, height) of the front mass.
-
-    Q is taken on the steering axis at the height h_q: e_f is a distance from the axis, and
-    some tables' b_q lie off the axis that p, a_n and the caster define (see axis_offset_of_q).
-    """
-    eps = np.radians(v["epsilon_deg"])
-    x = steering_axis_x(v, v["h_q"]) + v["l_z"] * np.sin(eps) + v["e_f"] * np.cos(eps)
-    h = v["h_q"] - v["l_z"] * np.cos(eps) + v["e_f"] * np.sin(eps)
-    return x, h
-
-
-def steering_axis_x(v, height):
-    """Where the steering axis is, at a height, ahead of the rear contact (a_n = normal trail)."""
-    eps = np.radians(v["epsilon_deg"])
-    return v["p"] + v["a_n"] / np.cos(eps) - height * np.tan(eps)
-
-
-def q_upright_x(v):
-    """Q ahead of the rear contact, upright: on the steering axis at the height h_q, or at the
-    tabled b_q when the vehicle asks for it (`q_at_tabled_b_q`, set only by
-    solver.vehicle.with_q_at_tabled_b_q: the appendix program's `Xq=Xpr+bq`)."""
-    return v["b_q"] if v.get("q_at_tabled_b_q") else steering_axis_x(v, v["h_q"])
-
-
-def axis_offset_of_q(v):
-    """How far the tabled b_q lies ahead of the steering axis at the height h_q (m)."""
-    return v["b_q"] - steering_axis_x(v, v["h_q"])
 
 
 def _steered_columns(c, sd, cd):
@@ -325,8 +296,7 @@ def placement(option, c, phi, delta, trig_phi=None):
 
 
 def vehicle_geometry(vehicle, phi, delta, option="exact") -> Geometry:
-    """The geometry of one vehicle (SPEC section 5) for arrays of roll and steer (rad)."""
-    from .batch import kernel_constants
+    """The geometry of one vehicle (docs/MODEL.md §4) for arrays of roll and steer (rad)."""
     phi, delta = np.broadcast_arrays(np.asarray(phi, float), np.asarray(delta, float))
     return placement(option, kernel_constants(vehicle), phi, delta)
 
@@ -341,7 +311,6 @@ def exact_geometry(vehicle, phi, delta) -> Geometry:
 
 def exact_pitch(v, phi, delta):
     """Pitch mu that puts the front torus on the ground, for a parameter mapping."""
-    from .batch import kernel_constants_from_params
     c = kernel_constants_from_params(v)
     front = _Front(c, np.sin(delta), np.cos(delta))
     return exact_pitch_angle(c, np.sin(phi), np.cos(phi), front)[0]
@@ -349,7 +318,6 @@ def exact_pitch(v, phi, delta):
 
 def _exact_front(v, phi, delta, mu):
     """(None, None, None, spin axis, front contact (n, 3), None) at a given pitch mu."""
-    from .batch import kernel_constants_from_params
     c = kernel_constants_from_params(v)
     sp, cp, sm, cm = np.sin(phi), np.cos(phi), np.sin(mu), np.cos(mu)
     front = _Front(c, np.sin(delta), np.cos(delta))

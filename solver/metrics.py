@@ -27,14 +27,19 @@ from __future__ import annotations
 
 import numpy as np
 
-from .batch import VehicleBatch, _map_arrays, as_batch, kernel_constants, stack_vehicles
+from .batch import VehicleBatch, as_batch, kernel_constants, map_arrays, stack_vehicles
 from .equilibrium import G
 from .states import phi10, solve
 
+# The reference corners of the dashboard, the tornado and the studies (issue 8): a slow tight
+# turn given by roll and radius, and a fast open one given by speed and radius, as a rider would
+# set them; `text` is how the report names them.
 REFERENCE_CORNERS = (
-    {"key": "R30_phi15", "radius_m": 30.0, "roll_deg": 15.0},
-    {"key": "R100_V80", "radius_m": 100.0, "speed_kmh": 80.0},
+    {"key": "R30_phi15", "radius_m": 30.0, "roll_deg": 15.0, "text": "R 30 m, φ 15°"},
+    {"key": "R100_V80", "radius_m": 100.0, "speed_kmh": 80.0, "text": "R 100 m, 80 km/h"},
 )
+LINE_RADIUS_M = 50.0          # where the tau0 and delta0 line speeds are read
+GRADIENT_RADIUS_M = 30.0      # where d tau / d a_y and d phi / d a_y are read
 DEFINITIONS = {
     "phi10": ("φ10", "deg", "largest valid roll angle at R_c = 10 m"),
     "torque": ("τ", "N m", "steering torque of the steady state at the reference corner"),
@@ -67,7 +72,7 @@ def _column(batch: VehicleBatch) -> VehicleBatch:
     n = batch.size
     return VehicleBatch(batch.base, {k: a.reshape(n, 1) for k, a in batch.arrays.items()},
                         (n, 1), batch.reasons.reshape(n, 1),
-                        _map_arrays(batch.constants, lambda a: a.reshape(n, 1)))
+                        map_arrays(batch.constants, lambda a: a.reshape(n, 1)))
 
 
 def _check_options(options):
@@ -77,7 +82,8 @@ def _check_options(options):
 
 
 def batch_metrics(vehicle, *, quantities=QUANTITIES, corners=REFERENCE_CORNERS,
-                  line_radius_m=50.0, gradient_radius_m=30.0, gradient_roll_deg=15.0,
+                  line_radius_m=LINE_RADIUS_M, gradient_radius_m=GRADIENT_RADIUS_M,
+                  gradient_roll_deg=15.0,
                   gradient_step_deg=1.0, phi10_resolution_deg=1e-3, **options) -> dict:
     """{(quantity, corner key or ''): array (n,)} for the samples of `vehicle`, NaN where the
     metric has no valid value; only the `quantities` asked for are solved."""
@@ -210,8 +216,8 @@ def _record(quantity, value, corner="", radius_m=None):
             "valid": ok}
 
 
-def metric_records(values: dict, i: int, corners=REFERENCE_CORNERS, line_radius_m=50.0,
-                   gradient_radius_m=30.0) -> list[dict]:
+def metric_records(values: dict, i: int, corners=REFERENCE_CORNERS, line_radius_m=LINE_RADIUS_M,
+                   gradient_radius_m=GRADIENT_RADIUS_M) -> list[dict]:
     """Sample i of batch_metrics' arrays as the dashboard's records (quantity, corner,
     radius_m, value, unit, valid), in the order of DEFINITIONS."""
     out = [_record("phi10", values[("phi10", "")][i], radius_m=10.0)]
@@ -225,8 +231,9 @@ def metric_records(values: dict, i: int, corners=REFERENCE_CORNERS, line_radius_
     return out
 
 
-def vehicle_metrics(vehicle, *, corners=REFERENCE_CORNERS, line_radius_m=50.0,
-                    gradient_radius_m=30.0, gradient_roll_deg=15.0, gradient_step_deg=1.0,
+def vehicle_metrics(vehicle, *, corners=REFERENCE_CORNERS, line_radius_m=LINE_RADIUS_M,
+                    gradient_radius_m=GRADIENT_RADIUS_M, gradient_roll_deg=15.0,
+                    gradient_step_deg=1.0,
                     **options) -> list[dict]:
     """The dashboard metrics of one vehicle under `options` (those `solve()` accepts); of
     sample 0 for a VehicleBatch."""
@@ -237,8 +244,9 @@ def vehicle_metrics(vehicle, *, corners=REFERENCE_CORNERS, line_radius_m=50.0,
     return metric_records(values, 0, corners, line_radius_m, gradient_radius_m)
 
 
-def fleet_metrics(vehicles, *, corners=REFERENCE_CORNERS, line_radius_m=50.0,
-                  gradient_radius_m=30.0, gradient_roll_deg=15.0, gradient_step_deg=1.0,
+def fleet_metrics(vehicles, *, corners=REFERENCE_CORNERS, line_radius_m=LINE_RADIUS_M,
+                  gradient_radius_m=GRADIENT_RADIUS_M, gradient_roll_deg=15.0,
+                  gradient_step_deg=1.0,
                   **options) -> list[list[dict]]:
     """The dashboard metrics of several vehicles under the same options, solved as one batch
     (solver.batch.stack_vehicles; vehicles with air keys as a second one): one list of records

@@ -80,7 +80,7 @@ def rear_params(vehicle):
 def front_share(vehicle, rear):
     """Static front-load share N_f / (N_f + N_r) on level ground: total centre of mass x over
     the wheelbase (rear = the flat rear keys)."""
-    from .batch import kernel_constants
+    from .constants import kernel_constants
     c = kernel_constants(vehicle)
     x_front = c["p"] - c["b_f"]        # front assembly's centre of mass ahead of the rear contact
     m_r, b_r = rear[0], rear[1]

@@ -35,6 +35,7 @@ from functools import lru_cache
 import numpy as np
 
 from .tyre import peak_force
+from .vehicle_keys import properties
 
 AIR_DENSITY_KG_M3 = 1.2      # dry air at 20 deg C, 1013 hPa (the config schema's default too)
 VEHICLE_KEYS = ("CxA", "CzA", "b_a", "h_a", "aero_front_share", "brake_front_fraction")
@@ -44,8 +45,7 @@ EXTRA_TORQUE_PARTS = ("aerodynamic", "acceleration")
 @lru_cache(maxsize=1)
 def vehicle_defaults():
     """The defaults of the optional aerodynamic and braking keys: the vehicle schema's."""
-    from .vehicle import _schema
-    props = _schema()["properties"]
+    props = properties()
     return {k: float(props[k]["default"]) for k in VEHICLE_KEYS if "default" in props[k]}
 
 
@@ -91,16 +91,6 @@ def split_column(geom, pl, brake):
     yr = pl.r_pr[1]
     k = 1.0 - brake + brake * cD
     return k, (brake * sD / k, (brake * (xf * sD - yf * cD) - (1.0 - brake) * yr) / k)
-
-
-def with_brake_split(bal, geom, pl, brake):
-    """The balance with the front share `brake` (per row) of the net longitudinal force."""
-    from .equilibrium import Balance
-    k, (y4, c4) = split_column(geom, pl, brake)
-    rows = list(bal.rows)
-    rows[1] = rows[1][:4] + (y4,) + rows[1][5:]
-    rows[5] = rows[5][:4] + (c4,) + rows[5][5:]
-    return Balance(rows=tuple(rows), rhs=bal.rhs), k
 
 
 def friction_use(F, S, Fz, camber, tyre):

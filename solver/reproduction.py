@@ -2,7 +2,7 @@
 
 The appendix program differs from our default model in four stated ways: the thesis geometry,
 the appendix equations (roll as the front camber, the tyre-moment sign), its rear Magic-Formula
-inversion with the front tyre's D0 (`Dyr/D0f`, SPEC section 7) and Q at the tabled b_q
+inversion with the front tyre's D0 (`Dyr/D0f`, docs/MODEL.md §8.3) and Q at the tabled b_q
 (`Xq=Xpr+bq`), which for GTR and Venox lies off the steering axis (issue 15). Its N0 is
 recalibrated on the same single published case. A diagnostic of the thesis, never used for the
 studies.
@@ -13,16 +13,12 @@ from __future__ import annotations
 import math
 
 from .calibration import CALIBRATION_PHI10_DEG, calibrate_nominal_load
-from .geometry import axis_offset_of_q
+from .metrics import REFERENCE_CORNERS
 from .states import solve
+from .upright import axis_offset_of_q
 from .vehicle import with_q_at_tabled_b_q
 
 PROGRAM_OPTIONS = {"geometry": "thesis", "equations": "appendix", "rear_d0_typo": True}
-# the report's reference corners (issue 8): R 30 m at roll 15 deg; R 100 m at 80 km/h
-REFERENCE_CORNERS = (
-    {"key": "R30_phi15", "radius_m": 30.0, "roll_deg": 15.0},
-    {"key": "R100_V80", "radius_m": 100.0, "speed_kmh": 80.0},
-)
 Q_OFFSET_REPORTED_M = 1e-3     # tables whose b_q lies further than this off the axis
 Q_PLACEMENT_COLUMNS = (
     "vehicle", "q_axis_offset_mm", "corner", "radius_m", "roll_deg", "speed_kmh",

@@ -23,7 +23,7 @@ import numpy as np
 # plan (TENSOR_SCALES), the report and the figure jobs (OUTPUTS) import this module for its
 # tables only, the plan on every `snakemake` call, a dry run included.
 from .batch import vehicle_batch
-from .metrics import REFERENCE_CORNERS, batch_metrics
+from .metrics import LINE_RADIUS_M, REFERENCE_CORNERS, batch_metrics
 
 
 # --------------------------------------------------------------------------- Sobol design
@@ -193,7 +193,6 @@ OUTPUT_METRICS = {
 }
 OUTPUTS = {k: (label, unit) for k, (label, unit, _, _) in OUTPUT_METRICS.items()}
 METRIC_OF = {k: (quantity, corner) for k, (_, _, quantity, corner) in OUTPUT_METRICS.items()}
-LINE_RADIUS_M = 50.0          # the R50 of the line-speed outputs
 
 
 # The moments of one body are not independent: a rigid body's tensor is positive definite and

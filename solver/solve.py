@@ -1,4 +1,4 @@
-"""Solving the steady turn: the square system of SPEC section 2 to a stated tolerance.
+"""Solving the steady turn: the square system of docs/MODEL.md §6 to a stated tolerance.
 
 Unknowns (delta, lambda_f, lambda_r, psi_n, N_f, N_r, F_f, F_r, S_r) for given (phi, R_c); or
 (R_c, ...) for given (phi, delta); or (phi, delta, ...) for given (V, R_c). The six balances are
@@ -11,64 +11,37 @@ equations at the returned state.
 
 from __future__ import annotations
 
-import os
 from dataclasses import dataclass
 
 import numpy as np
 
-from .batch import kernel_constants
-from .equilibrium import TORQUE_PARTS, G, balance, body_momenta, place, solve_balance
+from .constants import kernel_constants
+from .equilibrium import (
+    TORQUE_PARTS,
+    G,
+    balance,
+    body_momenta,
+    place,
+    solve_balance,
+    with_brake_split,
+)
 from .geometry import GEOMETRIES, Geometry, placement, steer_from_kinematic
-from .quasi_steady import AIR_DENSITY_KG_M3, with_brake_split
+from .quasi_steady import AIR_DENSITY_KG_M3
 from .tyre import cornering_stiffness, magic_formula, peak_force
 
 EQUATIONS = ("printed", "appendix")
 TOLERANCE = 1e-9
 MAX_ITERATIONS = 60
 __all__ = ["EQUATIONS", "MAX_ITERATIONS", "TOLERANCE", "TORQUE_PARTS", "Options", "solve_states"]
-HEAP_TRIM_BYTES = 64 << 20      # freed heap glibc may keep instead of returning it at once
-HEAP_MMAP_BYTES = 16 << 20      # arrays below this come from the heap, not from fresh mmaps
-
-
-def _keep_freed_heap():
-    """Let glibc keep freed heap memory for the next iteration's arrays.
-
-    Every residual evaluation allocates and frees a few hundred temporary arrays of the batch's
-    length. By default glibc hands the top of the heap back to the system once 128 kB are free
-    (and gives arrays of 128 kB or more their own mmap), so the next evaluation page-faults the
-    same memory in again: about 40 % of an evaluation of 3,660 states was spent so. Raising
-    both thresholds (process-wide, glibc only, and not where the user set them through the
-    MALLOC_*_ variables) lets up to HEAP_TRIM_BYTES of free memory stay at the top of the heap
-    (free memory below it is kept or not as glibc's fragmentation decides, as before); the
-    results do not change, only where the memory comes from.
-    """
-    if any(os.environ.get(k) for k in ("MALLOC_TRIM_THRESHOLD_", "MALLOC_MMAP_THRESHOLD_",
-                                       "MALLOC_TOP_PAD_")):
-        return
-    try:
-        if not os.confstr("CS_GNU_LIBC_VERSION"):
-            return
-        import ctypes
-        mallopt = ctypes.CDLL(None).mallopt
-    except (AttributeError, OSError, ValueError):      # not glibc
-        return
-    M_TRIM_THRESHOLD, M_MMAP_THRESHOLD = -1, -3          # <malloc.h>
-    mallopt(M_MMAP_THRESHOLD, HEAP_MMAP_BYTES)
-    mallopt(M_TRIM_THRESHOLD, HEAP_TRIM_BYTES)
-
-
-_keep_freed_heap()
-
-
 @dataclass(frozen=True)
 class Options:
-    """Model options of one solve (SPEC section 5) and the road bank angle."""
+    """Model options of one solve (docs/MODEL.md §8) and the road bank angle."""
 
     bank: float = 0.0          # rad, positive = banked toward the turn centre
     geometry: str = "exact"        # validated on the Whipple benchmark (issue 8)
     equations: str = "printed"
     tyres: str = "magic_formula"   # or "rigid": no slip, lateral forces are constraint forces
-    rear_d0_typo: bool = False     # diagnostic only: the appendix's `Dyr/D0f` (SPEC section 7)
+    rear_d0_typo: bool = False     # diagnostic only: the appendix's `Dyr/D0f` (docs/MODEL.md §8.3)
     air_density: float = AIR_DENSITY_KG_M3   # kg/m^3, used only by a vehicle with CxA or CzA
 
     def __post_init__(self):

@@ -45,7 +45,7 @@ def steering_ratio(Delta, lam_f, lam_r):
 
 
 def region_labels(valid, roll_deg, phi10_deg, delta, tau, xi):
-    """Regions of the characteristic chart (SPEC section 3): I, II, III, IV, I', I''."""
+    """Regions of the characteristic chart (docs/MODEL.md §9.4): I, II, III, IV, I', I''."""
     labels = np.full(valid.shape, "IV", dtype=object)
     inside = valid & (roll_deg <= phi10_deg + 1e-9)
     positive = inside & (delta > 0)

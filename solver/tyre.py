@@ -7,6 +7,17 @@ from __future__ import annotations
 
 import numpy as np
 
+TYRE_KEYS = ("d1", "d2", "d4", "d5", "d6", "d7", "C", "N0", "C_phi", "t0", "M1", "lambda_max")
+
+
+def tyre_constants(v, wheel):
+    """The Magic-Formula and moment coefficients of one wheel ('f' or 'r')."""
+    tyre = {k: v[f"{k}_{wheel}"] for k in TYRE_KEYS}
+    tyre["scale"] = v[f"C_lambda_scale_{wheel}"]
+    tyre["f_w"] = v[f"f_w_{wheel}"]
+    tyre["radius"] = v[f"r_{wheel}"]
+    return tyre
+
 
 def cornering_stiffness(Fz, tyre):
     """C_lambda0 = d1 N0 + d2 (N - N0) (2.38), times the study's stiffness factor."""
@@ -52,5 +63,4 @@ def pneumatic_trail(slip, tyre):
 
 def tyre_parameters(vehicle, wheel):
     """The Magic-Formula and moment coefficients of one wheel ('f' or 'r'), as floats."""
-    from .batch import tyre_constants
     return {k: float(v) for k, v in tyre_constants(vehicle.params, wheel).items()}

@@ -1,4 +1,4 @@
-"""Study variants as data operations on a vehicle (SPEC section 3, CONTRACT.md).
+"""Study variants as data operations on a vehicle (docs/MODEL.md §11, docs/CONTRACT.md).
 
 Each returns a new Vehicle; a derived rear body is checked for physical validity.
 """
@@ -9,10 +9,19 @@ import math
 
 import numpy as np
 
-from .bodies import Body, combine, make_body, negated, physical_problems, rotated_about
+from .bodies import (
+    INERTIA_CODES,
+    Body,
+    body_problems,
+    combine,
+    make_body,
+    negated,
+    physical_problems,
+    rotated_about,
+)
 from .errors import InputError
-from .geometry import steering_axis_x
 from .rotations import rot_x, rot_y
+from .upright import steering_axis_x
 
 # C_lambda_f / C_lambda_r scale the camber stiffness with the cornering stiffness (thesis 4-3-6,
 # after its [20]: camber stiffness is proportional to cornering stiffness); the *_decoupled
@@ -43,8 +52,9 @@ def remove_rider(vehicle, inertia_fallback="scale"):
         raise InputError(f"{vehicle.source}: no rider block (m_b, I_xb, ...) to remove; "
                          "expected the keys m_b, I_xb, I_yb, I_zb, b_b, h_b, l_b")
     rear = combine([vehicle.rear, negated(rider)], name="rear assembly without rider")
-    problems = physical_problems(rear)
-    inertia_only = problems and all("inertia" in q or "moments" in q for q in problems)
+    coded = body_problems(rear)
+    problems = [text for _, text in coded]
+    inertia_only = bool(coded) and all(code in INERTIA_CODES for code, _ in coded)
     if inertia_only and inertia_fallback == "scale":
         ratio = rear.mass / vehicle.rear.mass
         scaled = Body(rear.mass, rear.com, tuple(map(tuple, vehicle.rear.inertia_array * ratio)),
@@ -111,7 +121,7 @@ def rider_posture(vehicle, pitch_deg=0.0, lean_deg=0.0, hip_x=None, hip_z=None,
 
 
 def perturb(vehicle, parameter, factor):
-    """One design parameter times `factor`, with the kept-constant rules of SPEC section 3.2."""
+    """One design parameter times `factor`, with the kept-constant rules of docs/MODEL.md §11.3."""
     if parameter not in PERTURBABLE:
         raise InputError(f"perturbation parameter {parameter!r}: expected one of "
                          f"{', '.join(PERTURBABLE)}")
@@ -150,7 +160,7 @@ def perturb(vehicle, parameter, factor):
     if parameter.endswith("_decoupled"):
         return vehicle.with_params(**{key: v[key] * factor})
     # C_phi is the camber stiffness over the unscaled cornering stiffness: scaling it by the
-    # same factor keeps the ratio to the scaled cornering stiffness (SPEC section 6)
+    # same factor keeps the ratio to the scaled cornering stiffness (docs/MODEL.md §5.3)
     return vehicle.with_params(**{key: v[key] * factor,
                                   f"C_phi_{wheel}": v[f"C_phi_{wheel}"] * factor})
 

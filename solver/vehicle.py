@@ -12,18 +12,31 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from .bodies import Body, make_body, physical_problems, tensor_from_products
+from .bodies import Body, make_body, tensor_from_products
 from .errors import InputError
-from .estimates import estimate_note, fill_estimates
-from .geometry import axis_offset_of_q
+from .estimates import ESTIMABLE, ESTIMATE, check_markers, estimate_note, fill_estimates, needed_by
 from .io import decode_utf8
 from .schema_subset import accepts
+from .upright import axis_offset_of_q
+from .vehicle_keys import SCHEMA_PATH as SCHEMA_PATH  # re-exported: callers read the schema
+from .vehicle_keys import (
+    crown_alternatives,
+    defaults,
+    description,
+    group_keys,
+    nearest_key,
+    properties,
+    unit_of,
+    units,
+    vehicle_schema,
+)
+from .vehicle_rules import ERROR, Context, Problem, vehicle_problems
+from .vehicle_rules import TRIANGLE_TOLERANCE as TRIANGLE_TOLERANCE  # re-exported (batch, tests)
 
 LOG = logging.getLogger(__name__)
-LOG.addHandler(logging.NullHandler())   # logged for whoever configures logging, never printed
-SCHEMA_PATH = Path(__file__).with_name("schemas") / "vehicle.schema.yaml"
+LOG.addHandler(logging.NullHandler())   # also logged, for whoever configures logging
 # Unit slips to suggest when a value is outside its plausible range (x-plausible in the schema):
-# (factor applied to the value, what it means), tried in order.
+# (factor applied to the value, what it means), tried in order; keyed by the schema's x-kind.
 UNIT_SLIPS = {
     "length": ((1e-3, "millimetres"), (1e-2, "centimetres"), (1e3, "kilometres")),
     "mass": ((1e-3, "grams"), (0.45359237, "pounds")),
@@ -32,35 +45,27 @@ UNIT_SLIPS = {
     "angle": ((180 / math.pi, "radians"),),
     "slip": ((math.pi / 180, "degrees"),),
     "ratio": ((1e-2, "per cent"),),
+    "per_radian": ((180 / math.pi, "per degree"),),
 }
-UNITS = {"length": "m", "mass": "kg", "inertia": "kg m^2", "force": "N", "angle": "deg",
-         "slip": "rad", "ratio": ""}
 MAX_VEHICLE_FILE_BYTES = 100_000
-# accept_triangle_violation covers the front tensor only, and a violation (largest principal
-# moment minus the sum of the other two) of at most this fraction of the largest moment: the
-# published front tensors violate it by 3.9 % (Grand King), 2.4 % (Venox) and 7.9 % (Choinori).
-TRIANGLE_TOLERANCE = 0.10
-RIDER_KEYS = ("m_b", "I_xb", "I_yb", "I_zb", "b_b", "h_b", "l_b")
 VEHICLE_ID = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_.-]*$")
-
-# Thesis Table 2-1 and chapter 2; N0, mu_f and f_w are not stated by the thesis (SPEC section 2):
-# N0 is calibrated once on Grand King's phi10 by the rule of solver.calibration (rounded to
-# 0.1 N; tests/test_solver_options.py recomputes it), mu_f and f_w are typical motorcycle-tyre
-# rolling-resistance values.
-TYRE_DEFAULTS = {
-    "d1_f": 14.0, "d1_r": 13.0, "d2_f": 9.0, "d2_r": 4.0,
-    "d4_f": 1.2, "d4_r": 1.2, "d5_f": 0.15, "d5_r": 0.4,
-    "d6_f": 0.1, "d6_r": 0.1, "d7_f": 0.15, "d7_r": 0.15,
-    "C_f": 1.6, "C_r": 1.6,
-    "N0_f": 120.5, "N0_r": 120.5,   # solver.calibration.default_nominal_load(), rounded
-    "C_phi_f": 0.043, "C_phi_r": 0.04,
-    "C_lambda_scale_f": 1.0, "C_lambda_scale_r": 1.0,
-    "t0_f": 0.010, "t0_r": 0.009,
-    "M1_f": 0.024, "M1_r": 0.028,
-    "lambda_max_f": 0.10, "lambda_max_r": 0.075,
-    "mu_f": 0.015, "f_w_f": 0.015, "f_w_r": 0.015,
+# UNITS (x-kind -> unit), TYRE_DEFAULTS, OTHER_DEFAULTS and RIDER_KEYS are the schema's
+# (solver.vehicle_keys), read on first use: see __getattr__ below.
+_FROM_SCHEMA = {
+    "UNITS": units,
+    "TYRE_DEFAULTS": lambda: defaults("tyre"),
+    "OTHER_DEFAULTS": lambda: defaults("vehicle"),
+    "RIDER_KEYS": lambda: group_keys("rider"),
 }
-OTHER_DEFAULTS = {"I_xzf": 0.0, "accept_triangle_violation": False, "rider_in_rear": "stated"}
+
+
+def __getattr__(name):
+    """The schema-derived module constants (PEP 562): fresh copies, read from the schema."""
+    if name in _FROM_SCHEMA:
+        return _FROM_SCHEMA[name]()
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
 # Machine-readable marks of a vehicle or variant resting on an approximation (issue 15 item 4),
 # so that tables and the report can mark it wherever it appears.
 APPROXIMATIONS = {
@@ -83,7 +88,7 @@ class Vehicle:
     notes: tuple = ()
     estimated: tuple = ()     # keys filled by solver.estimates: {"key", "value", "rule", ...}
     approximations: tuple = ()     # keys of APPROXIMATIONS
-    warnings: tuple = ()           # unusual but plausible values (one line each)
+    warnings: tuple = ()           # unusual values and positions, one line each (CLI: stderr)
 
     @property
     def approximate(self) -> bool:
@@ -150,18 +155,6 @@ def with_q_at_tabled_b_q(vehicle) -> Vehicle:
         "Q at the tabled b_q, off the steering axis (the appendix program's choice)")
 
 
-@lru_cache(maxsize=1)
-def _schema():
-    """The vehicle schema, read once per process (callers only read it). libyaml's loader
-    when PyYAML has it: the pure-Python one took 20 ms of every start-up, twice."""
-    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
-    with open(SCHEMA_PATH, encoding="utf-8") as handle:
-        return yaml.load(handle, Loader=loader)   # noqa: S506 (a safe loader)
-
-
-def _expected(schema, key):
-    prop = schema["properties"].get(key, {})
-    return prop.get("description", "a value allowed by the vehicle schema")
 
 
 def resolve_vehicle_path(spec, search_dirs=None) -> Path:
@@ -257,40 +250,45 @@ def load_vehicle(spec) -> Vehicle:
 
 
 def vehicle_from_mapping(data, source="<memory>") -> Vehicle:
-    """Validate a mapping of thesis symbols and return a Vehicle with defaults filled in."""
+    """Validate a mapping of thesis symbols and return a Vehicle with defaults filled in.
+
+    The keys as written are checked first, before any rule builds on them (estimates, a crown
+    radius turned into rho, the inertia tensors): unknown keys (with the nearest known one),
+    missing ones, types, bounds and plausible ranges, each named by the key the file wrote.
+    Then the cross-key rules of solver.vehicle_rules run on the completed parameters. Values
+    outside their usual range, and unusual positions, become `Vehicle.warnings`."""
     if not isinstance(data, dict):
         raise InputError(f"{source}: expected a mapping of thesis symbols to numbers, "
-                         f"got {type(data).__name__}")
+                         f"got {type(data).__name__}", code="not_a_mapping")
     for key in data:
         if not isinstance(key, str):
             raise InputError(f"{source}: key {_short(key)} is not text "
                              f"({type(key).__name__}); expected thesis symbols (text keys such "
-                             "as m_f) mapped to numbers")
-    data, estimated = fill_estimates(data, source)
-    schema = _schema()
-    for key, value in data.items():
-        if isinstance(value, float) and not math.isfinite(value):
-            raise InputError(f"{source}: key {key!r}: value {value} is not finite; "
-                             f"expected {_expected(schema, key)}")
-        if isinstance(value, bool) and key != "accept_triangle_violation":
-            raise InputError(f"{source}: key {key!r}: value {value!r} is a boolean; "
-                             f"expected {_expected(schema, key)}")
-    if not accepts(data, schema):
-        # invalid, or beyond what solver.schema_subset decides: jsonschema has the last word and
-        # gives the message (imported only here: it costs a third of a small map's start-up)
+                             "as m_f) mapped to numbers", code="key_not_text")
+    warnings = check_written_keys(data, source)
+    filled, estimated = fill_estimates(data, source)
+    estimated_keys = frozenset(r["key"] for r in estimated)
+    warnings += _check_magnitudes({k: filled[k] for k in estimated_keys}, source,
+                                  {r["key"]: r["rule"] for r in estimated})
+    completed = crown_as_torus(filled)
+    params = {**defaults("tyre"), **defaults("vehicle"), **completed}
+    context = Context(written=data, estimated=estimated_keys)
+    warnings = _check_consistency(params, source, context, warnings)
+    schema = vehicle_schema()
+    if not accepts(completed, schema):
+        # a derived value the written keys did not show (the checks above make it rare):
+        # jsonschema has the last word and gives the message (imported only here: it costs a
+        # third of a small map's start-up)
         import jsonschema
         validator = jsonschema.Draft202012Validator(schema)
-        errors = sorted(validator.iter_errors(data), key=lambda e: (list(e.path), e.message))
+        errors = sorted(validator.iter_errors(completed), key=lambda e: (list(e.path), e.message))
         if errors:
-            raise InputError(_schema_message(errors[0], source, schema))
-    unusual = _check_magnitudes(data, schema, source)
-    params = {**TYRE_DEFAULTS, **OTHER_DEFAULTS, **data}
-    _check_consistency(params, source)
-    vehicle = Vehicle(params=params, source=source, estimated=estimated,
-                      warnings=tuple(unusual))
+            raise _schema_error(errors[0], source, schema)
+    texts = tuple(w.text for w in warnings)
+    vehicle = Vehicle(params=params, source=source, estimated=estimated, warnings=texts)
     if estimated:
         vehicle = vehicle.with_note(estimate_note(estimated))
-    for text in unusual:
+    for text in texts:
         LOG.warning("%s", text)
     if params["rider_in_rear"] == "assumed":
         vehicle = vehicle.with_approximation("rider_in_rear_assumed")
@@ -302,31 +300,126 @@ def vehicle_from_mapping(data, source="<memory>") -> Vehicle:
     return vehicle
 
 
-def _check_magnitudes(data, schema, source):
-    """Reject a value outside its key's plausible range (x-plausible), suggesting the unit slip
-    that would bring it into the usual range; return one line per value inside the plausible
-    but outside the usual range (x-usual)."""
-    unusual = []
+def crown_as_torus(data: dict) -> dict:
+    """The mapping with each crown radius t_f / t_r replaced, in its place, by the torus
+    centre-line radius rho = r - t the solver reads (a mapping with rho is returned equal)."""
+    crowns = {t: (rho, r) for rho, t, r in crown_alternatives().values()}
+    if not any(t in data for t in crowns):
+        return data
+    out = {}
     for key, value in data.items():
-        prop = schema["properties"].get(key, {})
+        if key in crowns:
+            rho, r = crowns[key]
+            out[rho] = data[r] - value
+        else:
+            out[key] = value
+    return out
+
+
+@lru_cache(maxsize=1)
+def _written_schema():
+    """The vehicle schema without its required keys: each written value against its key."""
+    return {**vehicle_schema(), "required": []}
+
+
+def check_written_keys(data: dict, source="<memory>") -> list:
+    """Check the keys of a vehicle mapping as written, before any rule uses them; raise one
+    InputError naming the key, or return the warnings (Problem) of values outside their usual
+    range. In order: unknown keys, `estimate` where no rule estimates, rho and t of a wheel
+    (exactly one), missing required keys (for a spec-sheet vehicle also those its estimates
+    need), groups given in part, types and bounds, plausible ranges."""
+    props = properties()
+    for key in data:
+        if key not in props:
+            near = nearest_key(key)
+            hint = f" (did you mean {near!r}?)" if near else ""
+            raise InputError(f"{source}: unknown key {_short(key)}{hint}; expected only the "
+                             "thesis symbols of the vehicle schema", code="unknown_key",
+                             keys=(key,))
+    check_markers(data, source)
+    crown_keys = set()
+    for rho, t, r in crown_alternatives().values():
+        crown_keys |= {rho, t}
+        both = (f"{rho} (the torus centre-line radius) or {t} (the tyre's crown radius, "
+                f"{rho} = {r} - {t})")
+        if rho in data and t in data:
+            raise InputError(f"{source}: keys {rho!r} and {t!r} both given; expected exactly one: "
+                             f"{both}", code="crown_both_given", keys=(rho, t))
+        if rho not in data and t not in data:
+            raise InputError(f"{source}: missing required key {rho!r} or {t!r}: expected "
+                             f"exactly one: {both}", code="missing_key", keys=(rho, t))
+    needs = needed_by(data)
+    for key in vehicle_schema()["required"]:
+        if key in data or key in ESTIMABLE or key in crown_keys:
+            continue
+        text = f"{source}: missing required key {key!r}: {description(key)}"
+        if key in needs:
+            text += f"; the estimates of {', '.join(needs[key])} need it"
+        raise InputError(text, code="missing_key", keys=(key,))
+    rider = group_keys("rider")
+    present = [k for k in rider if k in data]
+    if present and len(present) != len(rider):
+        missing = [k for k in rider if k not in data]
+        raise InputError(f"{source}: rider block incomplete: key {missing[0]!r} missing; "
+                         f"expected all of {', '.join(rider)} or none", code="rider_incomplete",
+                         keys=(missing[0],))
+    values = {k: v for k, v in data.items()
+              if not (k in ESTIMABLE and isinstance(v, str) and v == ESTIMATE)}
+    for key, value in values.items():
+        if isinstance(value, float) and not math.isfinite(value):
+            raise InputError(f"{source}: key {key!r}: value {value} is not finite; "
+                             f"expected {description(key)}", code="not_finite", keys=(key,))
+        if isinstance(value, bool) and key != "accept_triangle_violation":
+            raise InputError(f"{source}: key {key!r}: value {value!r} is a boolean; "
+                             f"expected {description(key)}", code="boolean", keys=(key,))
+    schema = _written_schema()
+    if not accepts(values, schema):
+        import jsonschema  # only for a file with an error (its import is slow)
+        validator = jsonschema.Draft202012Validator(schema)
+        errors = sorted(validator.iter_errors(values), key=lambda e: (list(e.path), e.message))
+        if errors:
+            raise _schema_error(errors[0], source, schema)
+    for key in ("CxA", "CzA"):        # air needs a point to act at (solver.quasi_steady)
+        if values.get(key, 0) > 0 and not ("b_a" in values and "h_a" in values):
+            missing = "b_a" if "b_a" not in values else "h_a"
+            raise InputError(f"{source}: key {key!r}: value {values[key]} needs the pressure "
+                             f"centre; key {missing!r} missing: expected b_a and h_a (m) with it",
+                             code="missing_key", keys=(missing, key))
+    return _check_magnitudes(values, source)
+
+
+def _check_magnitudes(data, source, estimated=None):
+    """Reject a value outside its key's plausible range (x-plausible), suggesting the unit slip
+    that would bring it into the usual range; return a warning (Problem) for each value inside
+    the plausible but outside the usual range (x-usual). `estimated`: key -> the rule that
+    filled it (named in the message instead of a unit slip)."""
+    unusual = []
+    props = properties()
+    for key, value in data.items():
+        prop = props.get(key, {})
         if "x-plausible" not in prop or isinstance(value, bool):
             continue
         low, high = prop["x-plausible"]
         usual_low, usual_high = prop["x-usual"]
-        unit = f" {UNITS[prop['x-kind']]}".rstrip()
+        unit = f" {unit_of(key)}".rstrip()
         hint = ""
-        for factor, meaning in UNIT_SLIPS[prop["x-kind"]]:
-            guess = value * factor
-            if usual_low <= guess <= usual_high:
-                hint = f"; did you mean {guess:.4g}{unit} (the value in {meaning})?"
-                break
+        if estimated is None:
+            for factor, meaning in UNIT_SLIPS.get(prop["x-kind"], ()):
+                guess = value * factor
+                if usual_low <= guess <= usual_high:
+                    hint = f"; did you mean {guess:.4g}{unit} (the value in {meaning})?"
+                    break
+            what = f"key {key!r}"
+        else:
+            what = f"key {key!r} (estimated: {estimated[key]})"
         if not low <= value <= high:
-            raise InputError(f"{source}: key {key!r}: {value:g}{unit} is outside the plausible "
-                             f"range {low:g} to {high:g}{unit} of the {_expected(schema, key)}"
-                             f"{hint}")
+            raise InputError(f"{source}: {what}: {value:g}{unit} is outside the plausible "
+                             f"range {low:g} to {high:g}{unit} of the {description(key)}{hint}",
+                             code="implausible_value", keys=(key,))
         if not usual_low <= value <= usual_high:
-            unusual.append(f"{source}: key {key!r}: {value:g}{unit} is plausible but unusual "
-                           f"(usually {usual_low:g} to {usual_high:g}{unit}){hint}")
+            unusual.append(Problem("unusual_value", (key,), "warning",
+                                   f"{source}: {what}: {value:g}{unit} is plausible but unusual "
+                                   f"(usually {usual_low:g} to {usual_high:g}{unit}){hint}"))
     return unusual
 
 
@@ -336,70 +429,33 @@ def _short(value, limit=60):
     return text if len(text) <= limit else text[:limit - 3] + "..."
 
 
-def _schema_message(error, source, schema):
+def _schema_error(error, source, schema):
+    """One InputError for a jsonschema error (the first of a sorted list)."""
     if error.validator == "additionalProperties":
-        allowed = set(schema["properties"])
-        unknown = sorted(set(error.instance) - allowed)
+        unknown = sorted(set(error.instance) - set(schema["properties"]))
         key = unknown[0] if unknown else "?"
-        close = [k for k in sorted(allowed) if k.lower() == key.lower()]
-        hint = f" (did you mean {close[0]!r}?)" if close else ""
-        return (f"{source}: unknown key {_short(key)}{hint}; expected only the thesis symbols "
-                "of the vehicle schema")
+        near = nearest_key(key) if unknown else None
+        hint = f" (did you mean {near!r}?)" if near else ""
+        return InputError(f"{source}: unknown key {_short(key)}{hint}; expected only the thesis "
+                          "symbols of the vehicle schema", code="unknown_key", keys=(key,))
     if error.validator == "required":
         missing = error.message.split("'")[1] if "'" in error.message else error.message
-        return f"{source}: missing required key {missing!r}: {_expected(schema, missing)}"
+        return InputError(f"{source}: missing required key {missing!r}: {description(missing)}",
+                          code="missing_key", keys=(missing,))
     key = error.path[0] if error.path else "?"
-    return (f"{source}: key {key!r}: value {_short(error.instance)} is not allowed; "
-            f"expected {_expected(schema, key)}")
+    return InputError(f"{source}: key {key!r}: value {_short(error.instance)} is not allowed; "
+                      f"expected {description(key)}", code="not_allowed", keys=(key,))
 
 
-def _triangle_violation(body):
-    """(c - a - b) / c for principal moments a <= b <= c: > 0 when the inequality fails."""
-    a, b, c = np.linalg.eigvalsh(0.5 * (body.inertia_array + body.inertia_array.T))
-    return (c - a - b) / c
-
-
-def _check_consistency(p, source):
-    """Checks that span several keys, which the schema cannot express."""
-    for key in ("CxA", "CzA"):        # air needs a point to act at (solver.quasi_steady)
-        if p.get(key, 0) > 0 and not ("b_a" in p and "h_a" in p):
-            missing = "b_a" if "b_a" not in p else "h_a"
-            raise InputError(f"{source}: key {key!r}: value {p[key]} needs the pressure centre; "
-                             f"key {missing!r} missing: expected b_a and h_a (m) with it")
-    for wheel in ("f", "r"):
-        if p[f"rho_{wheel}"] > p[f"r_{wheel}"]:
-            raise InputError(
-                f"{source}: key 'rho_{wheel}': value {p[f'rho_{wheel}']} exceeds r_{wheel} = "
-                f"{p[f'r_{wheel}']} (negative crown radius); expected 0 < rho_{wheel} <= r_{wheel}")
-    present = [k for k in RIDER_KEYS if k in p]
-    if present and len(present) != len(RIDER_KEYS):
-        missing = [k for k in RIDER_KEYS if k not in p]
-        raise InputError(f"{source}: rider block incomplete: key {missing[0]!r} missing; "
-                         f"expected all of {', '.join(RIDER_KEYS)} or none")
-    front = make_body(p["m_f"], 0, 0, 1.0, tensor_from_products(
-        p["I_xf"], p["I_yf"], p["I_zf"], pxz=p["I_xzf"]))
-    rear = make_body(p["m_r"], 0, 0, p["h_r"], tensor_from_products(
-        p["I_xr"], p["I_yr"], p["I_zr"], pxz=p["I_xzr"]))
-    for label, keys, body in (("front", "I_xf, I_yf, I_zf, I_xzf", front),
-                              ("rear", "I_xr, I_yr, I_zr, I_xzr", rear)):
-        problems = [q for q in physical_problems(body) if "inertia" in q or "moments" in q]
-        if p["accept_triangle_violation"] and label == "front":
-            problems = [q for q in problems if "triangle" not in q
-                        or _triangle_violation(body) > TRIANGLE_TOLERANCE]
-            problems = [q if "triangle" not in q else
-                        f"{q} by {_triangle_violation(body):.1%} of the largest moment, more "
-                        f"than the {TRIANGLE_TOLERANCE:.0%} accept_triangle_violation covers"
-                        for q in problems]
-        if problems:
-            raise InputError(f"{source}: keys {keys}: the {label} inertia is unphysical: "
-                             f"{problems[0]}; expected a positive-definite tensor obeying the "
-                             "triangle inequality")
-    if "m_b" in p:
-        rider = make_body(p["m_b"], 0, 0, p["h_b"], [p["I_xb"], p["I_yb"], p["I_zb"]])
-        problems = physical_problems(rider)
-        if problems:
-            raise InputError(f"{source}: keys I_xb, I_yb, I_zb: the rider body is unphysical: "
-                             f"{problems[0]}")
-        if p["m_b"] >= p["m_r"]:
-            raise InputError(f"{source}: key 'm_b': value {p['m_b']} is not below m_r = "
-                             f"{p['m_r']}; expected the rider to be part of the rear assembly")
+def _check_consistency(params, source, context=None, warnings=()):
+    """The rules that span several keys (solver.vehicle_rules, the ones a batch checks too):
+    raise the first broken error naming its keys; return `warnings` with the broken warning
+    rules added (a crown-radius warning replaces its rho key's unusual-value one)."""
+    problems = vehicle_problems(params, context or Context())
+    for problem in problems:
+        if problem.severity == ERROR:
+            raise InputError(f"{source}: {problem.text}", code=problem.code, keys=problem.keys)
+    added = [Problem(p.code, p.keys, p.severity, f"{source}: {p.text}") for p in problems]
+    crowns = {p.keys[0] for p in added if p.code == "crown_radius_unusual"}
+    kept = [w for w in warnings if not (w.code == "unusual_value" and w.keys[0] in crowns)]
+    return kept + added

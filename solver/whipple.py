@@ -9,9 +9,10 @@ Table 2 values) for the linearised equations M q'' + v C1 q' + (g K0 + v^2 K2) q
 import numpy as np
 
 from .bodies import Body, combine
+from .equilibrium import G  # the benchmark's g = 9.81 m/s^2 is the model's own
 from .rotations import rot_y
 
-W, C, LAM, G = 1.02, 0.08, np.pi / 10, 9.81
+W, C, LAM = 1.02, 0.08, np.pi / 10
 R_R, M_R, I_RXX, I_RYY = 0.3, 2.0, 0.0603, 0.12
 X_B, Z_B, M_B = 0.3, -0.9, 85.0
 I_B = [[9.2, 0, 2.4], [0, 11, 0], [2.4, 0, 2.8]]

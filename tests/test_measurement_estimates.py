@@ -51,7 +51,8 @@ def test_estimate_for_a_key_without_a_rule_is_an_error():
 
 def test_a_missing_dimension_is_named_not_guessed_around():
     data = without(TABLES["gtr"], ("I_xf", "m_f"))
-    with pytest.raises(InputError, match="missing required key"):
+    with pytest.raises(InputError, match=r"^x.yaml: missing required key 'm_f': front assembly "
+                                         r"mass \(kg\), > 0; the estimates of I_xf need it$"):
         vehicle_from_mapping(data, source="x.yaml")
 
 

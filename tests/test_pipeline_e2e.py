@@ -142,7 +142,7 @@ def test_a_second_run_in_the_same_directory_stops_at_the_lock(tiny_run, tmp_path
 
 # ---------------------------------------------------------------- values and verdicts (issue 15)
 def _label(row, phi10_deg):
-    """SPEC section 3's regions, written out from a map row."""
+    """docs/MODEL.md §9.4's regions, written out from a map row."""
     if row["valid"] != "True" or float(row["roll_deg"]) > phi10_deg + 1e-9:
         return "IV"
     steer, tau, xi = (float(row[k]) for k in ("steer_deg", "steering_torque", "steering_ratio"))

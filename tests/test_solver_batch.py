@@ -4,8 +4,9 @@ import numpy as np
 import pytest
 
 from solver import SCALAR_FIELDS, load_vehicle, phi10, solve
-from solver.batch import UNPHYSICAL, tensor_is_physical, vehicle_batch
-from solver.bodies import make_body, physical_problems, tensor_from_products
+from solver.batch import UNPHYSICAL, vehicle_batch
+from solver.bodies import classify_moments, make_body, physical_problems, tensor_from_products
+from solver.vehicle_rules import principal_moments
 
 VARIED = ("m_f", "m_r", "p", "epsilon_deg", "a_n", "r_f", "r_r", "rho_r", "b_r", "h_r", "I_xr",
           "I_zr", "I_xzr", "I_xf", "I_wf", "e_f", "l_z", "h_q", "N0_f", "N0_r", "d1_r",
@@ -59,7 +60,8 @@ def test_unphysical_samples_are_marked_not_raised():
     batch = vehicle_batch(base, I_zr=np.array([base["I_zr"], 200.0, -1.0, np.nan]),
                           epsilon_deg=np.array([base["epsilon_deg"], 20.0, 20.0, 95.0]))
     assert list(batch.physical) == [True, False, False, False]
-    assert "rear inertia" in batch.reasons[1] and "range" in batch.reasons[3]
+    assert batch.reasons[1] == "rear_inertia_triangle_inequality (I_xr, I_yr, I_zr, I_xzr)"
+    assert batch.reasons[3] == "out_of_schema_range (I_zr)"     # NaN (the caster 95 too)
     states = solve(batch, roll_deg=10.0, radius_m=40.0)
     assert states["valid"][0] and not states["valid"][1:].any()
     assert list(states["invalid_reason"][1:]) == [UNPHYSICAL] * 3
@@ -74,7 +76,9 @@ def test_vectorised_tensor_check_agrees_with_the_body_check():
     rng = np.random.default_rng(3)
     moments = rng.uniform(0.1, 30.0, (400, 3))
     products = rng.uniform(-8.0, 8.0, 400)
-    flags = tensor_is_physical(moments[:, 0], moments[:, 1], moments[:, 2], products)
+    eigen, finite = principal_moments(moments[:, 0], moments[:, 1], moments[:, 2], products)
+    not_definite, triangle = classify_moments(eigen)
+    flags = finite & ~(not_definite | triangle)
     for (ixx, iyy, izz), pxz, flag in zip(moments, products, flags, strict=True):
         body = make_body(1.0, 0, 0, 1.0, tensor_from_products(ixx, iyy, izz, pxz=pxz))
         assert flag == (not physical_problems(body))

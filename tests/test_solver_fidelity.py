@@ -8,8 +8,9 @@ import yaml
 
 from solver import InputError, load_vehicle, solve, vehicle_from_mapping
 from solver.calibration import CALIBRATION_TARGETS, calibration_rows
-from solver.geometry import axis_offset_of_q, vehicle_geometry
+from solver.geometry import vehicle_geometry
 from solver.reproduction import PROGRAM_OPTIONS, program_vehicle, q_placement_rows
+from solver.upright import axis_offset_of_q
 from solver.variants import build_variant
 from solver.vehicle import TYRE_DEFAULTS, with_q_at_tabled_b_q
 

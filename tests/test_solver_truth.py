@@ -51,7 +51,7 @@ REGION_CASES = [
 
 
 def _definition(r, phi10_deg):
-    """SPEC section 3's regions, written out: the label a valid state must carry."""
+    """docs/MODEL.md §9.4's regions, written out: the label a valid state must carry."""
     if not r["valid"] or r["roll_deg"] > phi10_deg:
         return "IV"
     xi, tau, steer = xi_from_points(r), r["steering_torque"], r["steer_deg"]

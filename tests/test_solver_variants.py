@@ -5,8 +5,8 @@ import pytest
 
 from solver import load_vehicle, solve
 from solver.bodies import Body, combine, make_body, negated
-from solver.geometry import steering_axis_x
 from solver.tyre import magic_formula, tyre_parameters
+from solver.upright import steering_axis_x
 from solver.variants import build_variant
 
 

@@ -14,10 +14,10 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from solver.schema_subset import accepts
-from solver.vehicle import _schema
+from solver.vehicle_keys import vehicle_schema
 
 ROOT = Path(__file__).resolve().parents[1]
-SCHEMA = _schema()
+SCHEMA = vehicle_schema()
 VALIDATOR = jsonschema.Draft202012Validator(SCHEMA)
 VEHICLES = {p.stem: yaml.safe_load(p.read_text(encoding="utf-8"))
             for p in sorted((ROOT / "config" / "vehicles").glob("*.yaml"))}

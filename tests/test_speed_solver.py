@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from solver import load_vehicle
-from solver.batch import kernel_constants
+from solver.constants import kernel_constants
 from solver.solve import Options, _fd_jacobian, _Problem, _row_max, solve_states
 from solver.tyre import cornering_stiffness, magic_formula, peak_force
 

@@ -85,7 +85,7 @@ class Measurement:
         return self.columns.get(output + SD_SUFFIX)
 
     def solve_inputs(self) -> dict:
-        """Keyword arguments of solver.solve for the measured inputs."""
+        """Keyword arguments of `solve()` for the measured inputs."""
         return {name: self.columns[name] for name in self.inputs}
 
 

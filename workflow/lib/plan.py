@@ -2,7 +2,7 @@
 
 `build_plan(config, vehicles_dir)` checks the config against its schema (which also fills in
 every default: defaults live there and nowhere else), loads every vehicle through the solver's
-loader, expands the six studies of SPEC section 3 and 5 into variants and builds each variant
+loader, expands the six studies of docs/MODEL.md §11 into variants and builds each variant
 once, so unphysical input stops the run before any job. Every problem is an InputError with one
 line naming the file, the key, the value and what was expected.
 """
@@ -157,9 +157,10 @@ class _Builder:
         block = self.cfg.get(name)
         return block if block is not None and block["enabled"] else None
 
-    # ---- studies (SPEC section 3 and 5)
+    # ---- studies (docs/MODEL.md §11)
     def comparison(self, c):
-        """3.1: every vehicle file, with rider and, where the file has a rider block, empty."""
+        """docs/MODEL.md §11.2: every vehicle file, with rider and, where the file has a rider
+        block, empty."""
         rows = []
         for vid in self.vehicles:
             rows.append({"id": self.base(vid, "comparison", "comparison"), "vehicle": vid,
@@ -172,7 +173,7 @@ class _Builder:
         return {"rows": rows}
 
     def perturbation(self, c):
-        """3.2: one parameter at a time."""
+        """docs/MODEL.md §11.3: one parameter at a time."""
         base = self.ref("perturbation.base", c["base"])
         for param in c["extra_factors"]:
             if param not in c["parameters"]:
@@ -190,7 +191,7 @@ class _Builder:
         return {"base": self.base(base, "perturbation", "perturbation.base"), "rows": rows}
 
     def powertrain(self, c):
-        """3.3: body edits (EV and hybrids)."""
+        """docs/MODEL.md §11.4: body edits (EV and hybrids)."""
         base = self.ref("powertrain.base", c["base"])
         rows = []
         for key, v in c["variants"].items():
@@ -223,7 +224,7 @@ class _Builder:
         return {"base": self.base(base, "powertrain", "powertrain.base"), "rows": rows}
 
     def posture(self, c):
-        """3.4: the rider's upper body about the hip."""
+        """docs/MODEL.md §11.5: the rider's upper body about the hip."""
         base = self.ref("posture.base", c["base"])
         if not self.has_rider(base):
             fail(self.file, "posture.base", base, "a vehicle whose file has a rider block (m_b)")
@@ -242,7 +243,8 @@ class _Builder:
                 "speed_check": c["speed_check"]}
 
     def camber(self, c):
-        """3.5: banked road, one bank and a sweep; banked maps may have their own roll grid."""
+        """docs/MODEL.md §11.6: banked road, one bank and a sweep; banked maps may have their
+        own roll grid."""
         base = self.ref("camber.base", c["base"])
         banks = [float(c["bank_deg"])]
         if "sweep_deg" in c:
@@ -266,7 +268,7 @@ class _Builder:
                 "rows": rows}
 
     def options(self, c):
-        """SPEC 5: the other model options on the given vehicles."""
+        """docs/MODEL.md §11.7: the other model options on the given vehicles."""
         rows = []
         for i, vid in enumerate(c["vehicles"]):
             self.ref(f"options.vehicles[{i}]", vid)

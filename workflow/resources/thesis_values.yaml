@@ -1,7 +1,7 @@
 # Published values of LIN Yu-Chu (NTU 2009) that results/tables/validation.csv compares with
-# (SPEC section 4). They are never inputs of any computation.
+# (docs/MODEL.md §12). They are never inputs of any computation.
 # `where` selects one row of a study table (results/tables/<table>.csv) by column values;
-# `column` is the column compared. Speeds in the thesis tables are km/h (SPEC section 3).
+# `column` is the column compared. Speeds in the thesis tables are km/h (docs/MODEL.md §11.1).
 
 scalars:
   - {source: "Section 4-2", quantity: phi10, case: "phi10 Motorcycle 1", table: comparison, where: {variant: motorcycle1}, column: phi10_deg, thesis: 26, unit: deg}

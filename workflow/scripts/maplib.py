@@ -15,7 +15,7 @@ from solver.io import Map
 
 REGIONS = ("I", "II", "III", "IV", "I'", "I''")
 LINES = ("phi10", "delta0", "tau0", "xi1")
-# The line of zero steer is also the line of infinite steering ratio (SPEC 3).
+# The line of zero steer is also the line of infinite steering ratio (docs/MODEL.md §9.4).
 LINE_ALIASES = {"xi_inf": "delta0"}
 
 
@@ -71,7 +71,7 @@ def line_fields():
 
 
 def characteristic_lines(m: Map, phi10_states=None):
-    """The lines of SPEC 3 as polylines of points (R, V km/h, roll deg).
+    """The lines of docs/MODEL.md §9.4 as polylines of points (R, V km/h, roll deg).
 
     delta0, tau0, xi1 are contours over the grid of valid states (xi1 is drawn as 1/xi = 1,
     which stays finite across delta = 0); phi10 comes from states solved at roll = phi10.

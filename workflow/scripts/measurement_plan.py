@@ -9,12 +9,10 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import yaml
-
 from solver.errors import InputError
 from solver.fitting import TIED
 from solver.measure import OUTPUTS, discover_measurements
-from solver.vehicle import SCHEMA_PATH
+from solver.vehicle_keys import crown_alternatives, vehicle_schema
 
 
 def plan(measurement_dir, vehicle_files: dict, calibration: dict, config_file="config") -> dict:
@@ -34,9 +32,11 @@ def plan(measurement_dir, vehicle_files: dict, calibration: dict, config_file="c
 
 def check_calibration(block: dict, config_file="config"):
     """What the schema cannot say: parameter names are vehicle keys, bounds are in order."""
-    properties = yaml.safe_load(SCHEMA_PATH.read_text(encoding="utf-8"))["properties"]
+    properties = vehicle_schema()["properties"]
+    # a crown radius t is an input form only (the loader keeps rho = r - t): fit rho or r
+    input_forms = {t for _, t, _ in crown_alternatives().values()}
     numeric = sorted(k for k, v in properties.items() if v.get("type") != "string"
-                     and v.get("type") != "boolean")
+                     and v.get("type") != "boolean" and k not in input_forms)
     for name, bounds in block["parameters"].items():
         if name not in numeric and name not in TIED:
             raise InputError(f"{config_file}: key 'calibration.parameters.{name}' is not known: "

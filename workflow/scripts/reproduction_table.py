@@ -3,7 +3,7 @@
 For every flat-road variant of the vehicles the thesis gives phi10 for (config), phi10 and the
 Fig 5-15 speed (R = 30 m, roll = 15 deg) with our model (the run's options) beside the same with
 the appendix program's choices (solver.reproduction: thesis geometry, appendix equations, its
-rear Magic-Formula inversion with the front tyre's D0 (`Dyr/D0f`, SPEC section 7) and Q at the
+rear Magic-Formula inversion with the front tyre's D0 (`Dyr/D0f`, docs/MODEL.md §8.3) and Q at the
 tabled b_q). N0 is recalibrated on the same single published case (Grand King phi10 =
 24.4 deg), so every other number is a prediction of "the thesis's program". A diagnostic of the
 thesis, never used for our studies.

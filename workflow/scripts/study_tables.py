@@ -66,7 +66,7 @@ def camber(study, data, params, inputs):
 def options(study, data, params, inputs):
     cols, rows = effects(study, data, params.line_radii, ["vehicle", "geometry", "equations"],
                          base_of=lambda r: r["base"])
-    return cols, rows, ("Model options (SPEC section 5) against the default geometry 'exact', "
+    return cols, rows, ("Model options (geometry, equations) against the default geometry 'exact', "
                         "equations 'printed'")
 
 

@@ -8,14 +8,8 @@ or study variant appears without template changes.
 
 from __future__ import annotations
 
-# Reference corners of the dashboard and tornado (issue 8): a slow tight turn given by roll
-# and radius, and a fast open one given by speed and radius, as a rider would set them.
-REFERENCE_CORNERS = (
-    {"key": "R30_phi15", "radius_m": 30.0, "roll_deg": 15.0, "text": "R 30 m, φ 15°"},
-    {"key": "R100_V80", "radius_m": 100.0, "speed_kmh": 80.0, "text": "R 100 m, 80 km/h"},
-)
-LINE_RADIUS_M = 50.0          # where the dashboard reads the tau0 and delta0 line speeds
-GRADIENT_RADIUS_M = 30.0      # where it reads d tau / d a_y and d phi / d a_y
+from solver.metrics import GRADIENT_RADIUS_M, LINE_RADIUS_M, REFERENCE_CORNERS
+
 TORQUE_RADII_M = (10.0, 50.0, 150.0)
 TORQUE_VEHICLE = "grand_king"
 CHARACTERISTIC_VEHICLES = ("motorcycle1", "grand_king")

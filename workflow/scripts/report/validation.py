@@ -1,4 +1,4 @@
-"""results/tables/validation.csv: every published value of SPEC section 4 beside ours, one row
+"""results/tables/validation.csv: every published value of docs/MODEL.md §12 beside ours, one row
 per (source, study, variant, item, quantity) with numbers kept as numbers.
 
 Columns: source (thesis table / section), study (our study table), variant (our variant id),
@@ -153,7 +153,7 @@ def main(inputs, outputs, params) -> str:
     rows = build_rows(thesis, tables, regions)
     data.write_records(outputs.table, COLUMNS, rows)
     write_json(Path(outputs.table).with_suffix(".meta.json"), {
-        "caption": "Published figures of LIN (2009) beside ours (SPEC section 4), one row per "
+        "caption": "Published figures of LIN (2009) beside ours (thesis chapters 4-5), one row per "
                    "published value. Thesis speeds are km/h.",
         "columns": COLUMN_NOTES})
     return f"{outputs.table}: {len(rows)} rows"
