@@ -5,7 +5,7 @@ number of points, and the run time of a 50-point, 5-parameter calibration. Print
 
 Truth: Grand King with N0_f = N0_r = 250 N and C_phi_f = 0.05 (the file's values are the
 project defaults); synthetic points on circles of 20 and 50 m at 0.05-0.4 g, noise (1 sigma)
-roll 0.3 deg, steer 0.05 deg, torque 0.5 N m (solver.measure.synthetic.DEFAULT_NOISE).
+roll 0.3 deg, steer 0.05 deg, torque 0.5 N m (solver.studies.measure.synthetic.DEFAULT_NOISE).
 """
 
 import sys
@@ -17,9 +17,9 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from solver import load_vehicle  # noqa: E402
-from solver.fitting import DEFAULT_PARAMETERS, calibrate  # noqa: E402
-from solver.measure.files import Measurement  # noqa: E402
-from solver.measure.synthetic import DEFAULT_NOISE, synthetic_points  # noqa: E402
+from solver.studies.fitting import DEFAULT_PARAMETERS, calibrate  # noqa: E402
+from solver.studies.measure.files import Measurement  # noqa: E402
+from solver.studies.measure.synthetic import DEFAULT_NOISE, synthetic_points  # noqa: E402
 
 TRUE = {"N0": 250.0, "C_phi_f": 0.05}
 FIT = {"N0": (20.0, 2000.0), "C_phi_f": (0.0, 0.2)}
@@ -59,7 +59,7 @@ def main():
         print(f"coverage of the 95 % intervals over {draws} noise draws, {n} points: "
               f"N0 {hits[0] / draws:.2f}, C_phi_f {hits[1] / draws:.2f}")
     m = circles(truth, 50, seed=1)
-    import solver.fitting as fitting
+    import solver.studies.fitting as fitting
     solves = []
     real = fitting.predict
     fitting.predict = lambda *a, **k: (solves.append(1), real(*a, **k))[1]

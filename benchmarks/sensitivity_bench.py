@@ -27,8 +27,8 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
 
-from solver import sensitivity as sa  # noqa: E402
 from solver import states  # noqa: E402
+from solver.studies import sensitivity as sa  # noqa: E402
 from solver.vehicle import load_vehicle  # noqa: E402
 from workflow.lib.config import check_config  # noqa: E402
 from workflow.lib.plan import build_plan  # noqa: E402

@@ -34,7 +34,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, os.environ.get("PYTHONPATH", "").split(os.pathsep)[0] or str(ROOT))
 
 from solver import load_vehicle, phi10, solve  # noqa: E402
-from solver.solve import TOLERANCE, Options  # noqa: E402
+from solver.kernel.newton import TOLERANCE, Options  # noqa: E402
 
 # commit 3d2f3f0, measured with this script's functions on 13 Dec 2026, 17:02 UTC (best of
 # 7). The in-process figures are CPU time of this process (time.process_time): the machine is
@@ -94,7 +94,7 @@ def measure():
 
 def batch_figures(vehicle):
     """4,096 samples x 20 rolls in one call (issue 9): 12 parameters varied by +-20 %."""
-    from solver.batch import vehicle_batch
+    from solver.kernel.batch import vehicle_batch
 
     rng = np.random.default_rng(0)
     keys = ("m_f", "m_r", "p", "epsilon_deg", "a_n", "r_f", "r_r", "b_r", "h_r", "I_xr",
@@ -130,9 +130,9 @@ def one_by_one(count=400):
     """scipy.optimize.root (hybr) on the roll-radius residuals, state by state, for scale."""
     from scipy.optimize import root
 
-    from solver.constants import kernel_constants
-    from solver.geometry import steer_from_kinematic
-    from solver.solve import _Problem
+    from solver.kernel.constants import kernel_constants
+    from solver.kernel.geometry import steer_from_kinematic
+    from solver.kernel.newton import _Problem
 
     vehicle = load_vehicle("grand_king")
     constants = kernel_constants(vehicle)

@@ -166,7 +166,7 @@ placement:
   # GTR with rider carries 0.356 on the front, the engine-bay EV 0.335: keep at least that
   front_share: [0.33, 0.40]
 
-# Issue 14: air and longitudinal acceleration, which the thesis leaves out (solver/quasi_steady.py).
+# Issue 14: air and longitudinal acceleration, which the thesis leaves out (solver/kernel/quasi_steady.py).
 # Defaults (grids, air density, the check state) live in the schema.
 aero:
   enabled: true

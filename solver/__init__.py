@@ -3,7 +3,7 @@
 Geometry -> kinematics -> tyre -> equilibrium -> steering torque, as pure functions over arrays.
 """
 
-from .errors import InputError
+from .base.errors import InputError
 from .states import SCALAR_FIELDS, States, phi10, solve
 from .vehicle import Vehicle, load_vehicle, vehicle_from_mapping
 

@@ -16,13 +16,13 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import InputError
-from .geometry import GEOMETRIES
-from .grids import grid_count, grid_values
-from .heap import keep_freed_heap
+from .base.errors import InputError
+from .base.grids import grid_count, grid_values
+from .base.heap import keep_freed_heap
 from .io import atomic_binary, format_columns_utf8, header_line
-from .quasi_steady import AIR_DENSITY_KG_M3
-from .solve import EQUATIONS, Options
+from .kernel.geometry import GEOMETRIES
+from .kernel.newton import EQUATIONS, Options
+from .kernel.quasi_steady import AIR_DENSITY_KG_M3
 from .states import SCALAR_FIELDS, check_accel, phi10, solve
 from .vehicle import load_vehicle
 

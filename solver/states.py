@@ -6,18 +6,18 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import quasi_steady
-from .batch import UNPHYSICAL, as_batch
-from .equilibrium import (
+from .base.errors import InputError
+from .kernel import quasi_steady
+from .kernel.batch import UNPHYSICAL, as_batch
+from .kernel.equilibrium import (
     TORQUE_PARTS,
     G,
     balance_residual,
     quasi_steady_torque_parts,
     steering_torque_parts,
 )
-from .errors import InputError
-from .quasi_steady import AIR_DENSITY_KG_M3, EXTRA_TORQUE_PARTS
-from .solve import MAX_ITERATIONS, TOLERANCE, Options, solve_states
+from .kernel.newton import MAX_ITERATIONS, TOLERANCE, Options, solve_states
+from .kernel.quasi_steady import AIR_DENSITY_KG_M3, EXTRA_TORQUE_PARTS
 
 # the thesis's seven parts (3.36)-(3.42), then the two of issue 14 (zero at constant speed
 # without air); the new columns come last so the thesis's columns keep their places
@@ -90,12 +90,12 @@ def solve(vehicle, *, roll_deg=None, radius_m=None, steer_deg=None, speed_kmh=No
           air_density_kg_m3=AIR_DENSITY_KG_M3) -> States:
     """Solve steady turns for arrays of inputs (one of three input pairs).
 
-    `vehicle` is a Vehicle or a solver.batch.VehicleBatch, whose parameter arrays broadcast
+    `vehicle` is a Vehicle or a solver.kernel.batch.VehicleBatch, whose parameter arrays broadcast
     against the inputs like one more input (every state of an unphysical sample is invalid,
     reason `unphysical_vehicle`). `phi10_deg` (scalar, or one value per sample) skips the phi10
     search that the region labels need. `accel_mps2` is the longitudinal acceleration
     (negative = braking), broadcast like the inputs; the air (vehicle keys CxA, CzA at b_a,
-    h_a) acts at `air_density_kg_m3` (solver.quasi_steady). phi10 is always the
+    h_a) acts at `air_density_kg_m3` (solver.kernel.quasi_steady). phi10 is always the
     constant-speed limit (a_x = 0), the line of the characteristic chart.
     """
     check_accel(vehicle, accel_mps2)
@@ -268,8 +268,8 @@ def _report(st, problem, options, tol):
 
 
 def _beyond_friction(st, problem):
-    """A loaded tyre outside its friction ellipse (solver.quasi_steady.friction_use), with the
-    forces the balance asks for. Not checked for rigid tyres (constraint forces, as for
+    """A loaded tyre outside its friction ellipse (solver.kernel.quasi_steady.friction_use), with
+    the forces the balance asks for. Not checked for rigid tyres (constraint forces, as for
     `tyre_saturated`)."""
     ellipse = np.zeros(st["s"].shape, bool)
     if problem.options.tyres == "rigid":

@@ -14,7 +14,7 @@ sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "workflow/scripts"))
 
 from solver import InputError, load_vehicle, solve  # noqa: E402
-from solver.aero_studies import accel_study, aero_study  # noqa: E402
+from solver.studies.aero import accel_study, aero_study  # noqa: E402
 from workflow.lib.plan import build_plan  # noqa: E402
 
 CONFIG = yaml.safe_load((ROOT / "config/config.yaml").read_text(encoding="utf-8"))

@@ -7,10 +7,10 @@ import pytest
 import yaml
 
 from solver import InputError, load_vehicle, solve, vehicle_from_mapping
-from solver.estimates import ESTIMABLE, RULES, fill_estimates, rule_errors
-from solver.fitting import calibrate
-from solver.measure.files import parse_measurement
-from solver.measure.synthetic import csv_text, synthetic_points
+from solver.studies.fitting import calibrate
+from solver.studies.measure.files import parse_measurement
+from solver.studies.measure.synthetic import csv_text, synthetic_points
+from solver.vehicle.estimates import ESTIMABLE, RULES, fill_estimates, rule_errors
 
 VEHICLES = Path(__file__).resolve().parents[1] / "config" / "vehicles"
 TABLES = {p.stem: yaml.safe_load(p.read_text()) for p in sorted(VEHICLES.glob("*.yaml"))}

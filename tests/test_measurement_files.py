@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 from solver import InputError
-from solver.measure import discover_measurements, read_measurement
-from solver.measure.files import parse_measurement
+from solver.studies.measure import discover_measurements, read_measurement
+from solver.studies.measure.files import parse_measurement
 
 GOOD = ("speed_kmh,radius_m,roll_deg,steer_deg,steer_deg_sd,steering_torque_Nm\n"
         "30,30,13.1,0.9,0.05,-2.1\n"

@@ -5,10 +5,10 @@ import pytest
 import yaml
 
 from solver import load_vehicle
-from solver.fitting import calibrate, calibrated_yaml, fit_least_squares
-from solver.measure.files import OUTPUTS, Measurement, parse_measurement
-from solver.measure.overlay import overlay_table, residual_stats
-from solver.measure.synthetic import DEFAULT_NOISE, csv_text, synthetic_points
+from solver.studies.fitting import calibrate, calibrated_yaml, fit_least_squares
+from solver.studies.measure.files import OUTPUTS, Measurement, parse_measurement
+from solver.studies.measure.overlay import overlay_table, residual_stats
+from solver.studies.measure.synthetic import DEFAULT_NOISE, csv_text, synthetic_points
 
 TRUE = {"N0": 250.0, "C_phi_f": 0.05}     # the project's defaults are 164.2 N and 0.043
 FIT = {"N0": (20.0, 2000.0), "C_phi_f": (0.0, 0.2)}

@@ -17,7 +17,7 @@ from conftest import make_workdir, snakemake  # noqa: E402
 from measurement_plan import plan  # noqa: E402
 
 from solver import InputError, load_vehicle  # noqa: E402
-from solver.measure.synthetic import csv_text, synthetic_points  # noqa: E402
+from solver.studies.measure.synthetic import csv_text, synthetic_points  # noqa: E402
 
 SCHEMA = Path(__file__).resolve().parents[1] / "workflow/schemas/config.schema.yaml"
 DEFAULTS = {k: v["default"] for k, v in
@@ -27,7 +27,7 @@ GOOD = "speed_kmh,radius_m,roll_deg\n30,30,13\n"
 
 
 def test_schema_defaults_are_the_library_defaults():
-    from solver.fitting import DEFAULT_PARAMETERS, DEFAULT_SCALES
+    from solver.studies.fitting import DEFAULT_PARAMETERS, DEFAULT_SCALES
     assert {k: tuple(v) for k, v in DEFAULTS["parameters"].items()} == DEFAULT_PARAMETERS
     assert DEFAULTS["scales"] == DEFAULT_SCALES
 
@@ -188,7 +188,7 @@ def test_a_bad_file_stops_snakemake_before_any_job(tmp_path):
 
 
 def test_a_vehicle_without_inertias_is_planned_and_its_estimates_noted(tmp_path):
-    from solver.estimates import ESTIMABLE
+    from solver.vehicle.estimates import ESTIMABLE
     from workflow.lib.plan import build_plan
     repo = Path(__file__).resolve().parents[1]
     for vid in ("grand_king", "gtr"):

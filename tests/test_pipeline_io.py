@@ -1,4 +1,4 @@
-"""solver/io.py: one cell format, the vectorised column writer, atomic files, the map and
+"""solver/io/__init__.py: one cell format, the vectorised column writer, atomic files, the map and
 table readers, the PNG writer."""
 
 from __future__ import annotations
@@ -17,8 +17,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from solver import SCALAR_FIELDS, InputError, load_vehicle, solve
+from solver.base.grids import grid_values
 from solver.cli import write_map
-from solver.grids import grid_values
 from solver.io import (
     atomic_text,
     format_cell,

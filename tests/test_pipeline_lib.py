@@ -83,7 +83,7 @@ def test_scripts_run_in_process_from_their_inputs(tmp_path):
     import solve_variant
     import study_tables
 
-    from solver.grids import grid_values
+    from solver.base.grids import grid_values
     from solver.io import read_json, read_map
 
     ns = types.SimpleNamespace
@@ -144,7 +144,8 @@ def test_the_workflow_plan_imports_no_heavy_library():
     root = Path(__file__).resolve().parents[1]
     code = ("import sys, yaml\n"
             "from workflow.lib import plan, design_plan, validation_plan\n"
-            "import solver.sensitivity, solver.placement, solver.calibration\n"
+            "import solver.studies.sensitivity, solver.studies.placement\n"
+            "import solver.studies.calibration\n"
             "cfg = yaml.safe_load(open('config/config.yaml'))\n"
             "plan.build_plan(cfg, config_file='config/config.yaml')\n"
             "heavy = ('scipy', 'pandas', 'matplotlib')\n"

@@ -1,4 +1,4 @@
-"""solver.placement: moving the pack, the front-load share, the batch against single builds,
+"""solver.studies.placement: moving the pack, the front-load share, the batch against single builds,
 and the optimiser against the grid."""
 
 import copy
@@ -8,10 +8,10 @@ import numpy as np
 import pytest
 import yaml
 
-from solver import placement as pl
 from solver.states import phi10, solve
-from solver.variants import build_variant
+from solver.studies import placement as pl
 from solver.vehicle import load_vehicle
+from solver.vehicle.variants import build_variant
 from workflow.lib.plan import build_plan
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -1,4 +1,4 @@
-"""solver.metrics: the dashboard's handling metrics, checked against the solver itself."""
+"""solver.studies.metrics: the dashboard's handling metrics, checked against the solver itself."""
 
 from __future__ import annotations
 
@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from solver import load_vehicle, phi10, solve
-from solver.equilibrium import G
-from solver.metrics import DEFINITIONS, vehicle_metrics
+from solver.kernel.equilibrium import G
+from solver.studies.metrics import DEFINITIONS, vehicle_metrics
 
 
 @pytest.fixture(scope="module")
@@ -86,8 +86,8 @@ def test_options_reach_the_solver(gk):
 
 def test_one_implementation_for_a_batch_and_for_one_vehicle(gk):
     """The study outputs (a batch) and the dashboard (one vehicle) are the same numbers."""
-    from solver.batch import vehicle_batch
-    from solver.metrics import batch_metrics
+    from solver.kernel.batch import vehicle_batch
+    from solver.studies.metrics import batch_metrics
 
     p = np.array([1.2, 1.314, 1.45])
     batched = batch_metrics(vehicle_batch(gk, p=p), geometry="exact")
@@ -103,13 +103,13 @@ def test_one_implementation_for_a_batch_and_for_one_vehicle(gk):
 
 
 def test_a_fleet_batch_gives_each_vehicle_its_own_bits():
-    """metrics.csv solves every variant in one batch (solver.metrics.fleet_metrics): each
+    """metrics.csv solves every variant in one batch (solver.studies.metrics.fleet_metrics): each
     vehicle's records are exactly those it gets alone (repr: the sign of a zero included), for
     the five vehicles, a parameter edit, two rider postures (rear bodies with products of
     inertia the files do not have) and a vehicle with air keys (stacked on its own), in either
     order."""
-    from solver.metrics import fleet_metrics
-    from solver.variants import build_variant
+    from solver.studies.metrics import fleet_metrics
+    from solver.vehicle.variants import build_variant
 
     vdir = Path(__file__).resolve().parents[1] / "config/vehicles"
     fleet = [load_vehicle(p) for p in sorted(vdir.glob("*.yaml"))]

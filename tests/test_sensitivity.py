@@ -1,4 +1,4 @@
-"""solver.sensitivity: Sobol design and estimates (Ishigami, exact indices), Morris effects,
+"""solver.studies.sensitivity: Sobol design and estimates (Ishigami, exact indices), Morris effects,
 chunking, and the batched vehicle outputs against per-vehicle solves."""
 
 from pathlib import Path
@@ -6,8 +6,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from solver import sensitivity as sa
 from solver.states import phi10, solve
+from solver.studies import sensitivity as sa
 from solver.vehicle import load_vehicle
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -11,7 +11,7 @@ import pytest
 import yaml
 from conftest import TINY, make_workdir, snakemake
 
-from solver.errors import InputError
+from solver.base.errors import InputError
 from workflow.lib.plan import build_plan
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -4,9 +4,14 @@ import numpy as np
 import pytest
 
 from solver import SCALAR_FIELDS, load_vehicle, phi10, solve
-from solver.batch import UNPHYSICAL, vehicle_batch
-from solver.bodies import classify_moments, make_body, physical_problems, tensor_from_products
-from solver.vehicle_rules import principal_moments
+from solver.kernel.batch import UNPHYSICAL, vehicle_batch
+from solver.vehicle.bodies import (
+    classify_moments,
+    make_body,
+    physical_problems,
+    tensor_from_products,
+)
+from solver.vehicle.rules import principal_moments
 
 VARIED = ("m_f", "m_r", "p", "epsilon_deg", "a_n", "r_f", "r_r", "rho_r", "b_r", "h_r", "I_xr",
           "I_zr", "I_xzr", "I_xf", "I_wf", "e_f", "l_z", "h_q", "N0_f", "N0_r", "d1_r",
@@ -93,7 +98,7 @@ def test_vectorised_tensor_check_agrees_with_the_body_check():
 def test_batch_and_vehicle_file_agree_on_the_triangle_exemption(tmp_path, tensor, key, value):
     """Grand King carries accept_triangle_violation: the file loader and the batch check must
     accept and refuse the same tensors (front only, up to the stated tolerance)."""
-    from solver.errors import InputError
+    from solver.base.errors import InputError
 
     text = open("config/vehicles/grand_king.yaml", encoding="utf-8").read()
     lines = [f"{key}: {value!r}" if line.startswith(f"{key}:") else line

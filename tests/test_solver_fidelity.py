@@ -7,12 +7,12 @@ import pytest
 import yaml
 
 from solver import InputError, load_vehicle, solve, vehicle_from_mapping
-from solver.calibration import CALIBRATION_TARGETS, calibration_rows
-from solver.geometry import vehicle_geometry
-from solver.reproduction import PROGRAM_OPTIONS, program_vehicle, q_placement_rows
-from solver.upright import axis_offset_of_q
-from solver.variants import build_variant
+from solver.kernel.geometry import vehicle_geometry
+from solver.studies.calibration import CALIBRATION_TARGETS, calibration_rows
+from solver.studies.reproduction import PROGRAM_OPTIONS, program_vehicle, q_placement_rows
 from solver.vehicle import TYRE_DEFAULTS, with_q_at_tabled_b_q
+from solver.vehicle.upright import axis_offset_of_q
+from solver.vehicle.variants import build_variant
 
 
 @pytest.fixture(scope="module")

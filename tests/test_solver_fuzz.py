@@ -15,8 +15,8 @@ from hypothesis import HealthCheck, Phase, given, reject, settings
 from hypothesis import strategies as st
 
 from solver import SCALAR_FIELDS, InputError, phi10, solve, vehicle_from_mapping
-from solver.batch import UNPHYSICAL, vehicle_batch
-from solver.upright import steering_axis_x
+from solver.kernel.batch import UNPHYSICAL, vehicle_batch
+from solver.vehicle.upright import steering_axis_x
 
 PROFILES = {                  # state examples; a tenth as many batches (at most 300)
     "ci": dict(max_examples=200),

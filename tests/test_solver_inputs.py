@@ -9,7 +9,7 @@ import yaml
 from conftest import solver_cli
 
 from solver import InputError, load_vehicle, vehicle_from_mapping
-from solver.variants import build_variant
+from solver.vehicle.variants import build_variant
 
 ROOT = Path(__file__).resolve().parents[1]
 GOOD = yaml.safe_load((ROOT / "config" / "vehicles" / "grand_king.yaml").read_text())

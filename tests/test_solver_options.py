@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 
 from solver import load_vehicle, phi10, solve
-from solver.calibration import BRENT_XTOL_N, N0_ROUNDING_N, default_nominal_load, rounded
-from solver.geometry import _exact_front, exact_geometry, exact_pitch
-from solver.solve import Options
+from solver.kernel.geometry import _exact_front, exact_geometry, exact_pitch
+from solver.kernel.newton import Options
+from solver.studies.calibration import BRENT_XTOL_N, N0_ROUNDING_N, default_nominal_load, rounded
 from solver.vehicle import TYRE_DEFAULTS
 
 

@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 
 from solver import load_vehicle, solve
-from solver.geometry import contact_offset
-from solver.solve import TOLERANCE
-from solver.tyre import cornering_stiffness, magic_formula, peak_force, tyre_parameters
+from solver.kernel.geometry import contact_offset
+from solver.kernel.newton import TOLERANCE
+from solver.kernel.tyre import cornering_stiffness, magic_formula, peak_force, tyre_parameters
 
 VEHICLES = ["motorcycle1", "grand_king", "venox", "gtr", "choinori"]
 
@@ -93,8 +93,8 @@ def test_torque_parts_sum_to_the_front_assembly_balance(gk, geometry):
     """The seven parts (moments about Q) add up to the axis component of the moment the rear
     frame must apply on the front assembly, computed here independently about the turn centre
     C with the joint force from the front's own force balance (2.59)-(2.71)."""
-    from solver.equilibrium import centripetal
-    from solver.rotations import cross
+    from solver.base.rotations import cross
+    from solver.kernel.equilibrium import centripetal
     r = solve(gk, roll_deg=18.0, radius_m=25.0, geometry=geometry).record(0)
     v = gk.params
     psi, g = r["yaw_rate"], 9.81
@@ -110,7 +110,7 @@ def test_torque_parts_sum_to_the_front_assembly_balance(gk, geometry):
     omega = np.array([0.0, 0.0, psi])
     a_G = centripetal(omega, pts["G_f"])
     F_joint = v["m_f"] * a_G - v["m_f"] * g * k - tyre_force
-    from solver.geometry import vehicle_geometry
+    from solver.kernel.geometry import vehicle_geometry
     geom = vehicle_geometry(gk, np.radians([r["roll_deg"]]), np.radians([r["steer_deg"]]),
                             geometry)
     J = geom.R_f[0] @ gk.front_tensor() @ geom.R_f[0].T

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from solver import InputError, Vehicle, load_vehicle, solve, vehicle_from_mapping
-from solver.solve import TOLERANCE
+from solver.kernel.newton import TOLERANCE
 from solver.states import REASONS
 
 ROOT = Path(__file__).resolve().parents[1]

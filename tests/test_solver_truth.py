@@ -250,7 +250,7 @@ def test_thin_tyres_follow_the_point_mass_law_with_literal_gravity(gk, geometry)
 def test_added_body_by_the_parallel_axis_theorem_by_hand(gk):
     """A 5 kg box (own moments 0.1, 0.2, 0.3 kg m^2) at x = 0.1 m, height 0.9 m added to the
     Grand King rear assembly (m 155.885 kg at x 0.4764 m, height 0.712 m), by hand."""
-    from solver.variants import build_variant
+    from solver.vehicle.variants import build_variant
     box = {"name": "box", "mass": 5.0, "x": 0.1, "y": 0.0, "z": 0.9, "I": [0.1, 0.2, 0.3]}
     v = build_variant(gk, {"kind": "bodies", "add": [box]})
     m = 155.885 + 5.0                                   # 160.885 kg

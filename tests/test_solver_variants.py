@@ -4,10 +4,10 @@ import numpy as np
 import pytest
 
 from solver import load_vehicle, solve
-from solver.bodies import Body, combine, make_body, negated
-from solver.tyre import magic_formula, tyre_parameters
-from solver.upright import steering_axis_x
-from solver.variants import build_variant
+from solver.kernel.tyre import magic_formula, tyre_parameters
+from solver.vehicle.bodies import Body, combine, make_body, negated
+from solver.vehicle.upright import steering_axis_x
+from solver.vehicle.variants import build_variant
 
 
 @pytest.fixture(scope="module")

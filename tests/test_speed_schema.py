@@ -1,5 +1,6 @@
-"""solver.schema_subset decides vehicle validity as jsonschema does (issue 10: the CLI no longer
-imports jsonschema for a valid vehicle, so the two must never disagree on what is accepted)."""
+"""solver.base.schema_subset decides vehicle validity as jsonschema does (issue 10: the CLI no
+longer imports jsonschema for a valid vehicle, so the two must never disagree on what is
+accepted)."""
 
 import datetime
 import math
@@ -13,8 +14,8 @@ import yaml
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from solver.schema_subset import accepts
-from solver.vehicle_keys import vehicle_schema
+from solver.base.schema_subset import accepts
+from solver.vehicle.keys import vehicle_schema
 
 ROOT = Path(__file__).resolve().parents[1]
 SCHEMA = vehicle_schema()

@@ -7,9 +7,9 @@ import numpy as np
 import pytest
 
 from solver import load_vehicle
-from solver.constants import kernel_constants
-from solver.solve import Options, _fd_jacobian, _Problem, _row_max, solve_states
-from solver.tyre import cornering_stiffness, magic_formula, peak_force
+from solver.kernel.constants import kernel_constants
+from solver.kernel.newton import Options, _fd_jacobian, _Problem, _row_max, solve_states
+from solver.kernel.tyre import cornering_stiffness, magic_formula, peak_force
 
 VEHICLES = ("motorcycle1", "grand_king", "venox", "gtr", "choinori")
 ROLL, RADIUS = np.meshgrid(np.arange(0.0, 50.01, 2.5), np.arange(2.0, 300.0, 15.0),

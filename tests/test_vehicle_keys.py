@@ -14,12 +14,12 @@ import pytest
 import yaml
 
 from solver import InputError, solve, vehicle_from_mapping
-from solver.batch import vehicle_batch
-from solver.estimates import ESTIMABLE, RULES
+from solver.kernel.batch import vehicle_batch
 from solver.vehicle import read_vehicle_file
-from solver.vehicle_keys import nearest_key, vehicle_schema
-from solver.vehicle_rules import CODES, sample_problems
-from solver.vehicle_rules import RULES as CROSS_RULES
+from solver.vehicle.estimates import ESTIMABLE, RULES
+from solver.vehicle.keys import nearest_key, vehicle_schema
+from solver.vehicle.rules import CODES, sample_problems
+from solver.vehicle.rules import RULES as CROSS_RULES
 
 ROOT = Path(__file__).resolve().parents[1]
 GTR = yaml.safe_load((ROOT / "config" / "vehicles" / "gtr.yaml").read_text(encoding="utf-8"))
@@ -323,7 +323,7 @@ def test_defaults_and_units_are_the_schema_s():
 
 
 def test_importing_the_solver_reads_no_schema():
-    code = ("import solver, solver.vehicle, solver.batch, solver.vehicle_keys as k; "
+    code = ("import solver, solver.vehicle, solver.kernel.batch, solver.vehicle.keys as k; "
             "print(k.vehicle_schema.cache_info().currsize)")
     done = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True,
                           text=True, check=True)

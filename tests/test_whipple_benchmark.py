@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from solver import load_vehicle, solve
-from solver.whipple import linear_steady_turn, whipple_vehicle_mapping
+from solver.studies.whipple import linear_steady_turn, whipple_vehicle_mapping
 
 FILE = Path(__file__).with_name("data") / "whipple_benchmark.yaml"
 

@@ -1,6 +1,6 @@
 # Whipple benchmark bicycle of Meijaard, Papadopoulos, Ruina & Schwab (2007), Table 1,
 # lumped into the thesis model's two assemblies (rear frame + rear wheel, fork + front
-# wheel) by solver/whipple.py; knife-edge wheels (rho = r), no tyre moments, no rolling
+# wheel) by solver/studies/whipple.py; knife-edge wheels (rho = r), no tyre moments, no rolling
 # resistance. Used by the tests with rigid (no-slip) tyres; not a study vehicle.
 name: Whipple benchmark bicycle (Meijaard et al. 2007)
 m_f: 7.0

@@ -12,8 +12,8 @@ from pathlib import Path
 import jsonschema
 import yaml
 
-from solver.errors import InputError
-from solver.grids import grid_count, grid_values
+from solver.base.errors import InputError
+from solver.base.grids import grid_count, grid_values
 
 CONFIG_SCHEMA = Path(__file__).resolve().parents[1] / "schemas/config.schema.yaml"
 MAX_GRID_POINTS = 100_000

@@ -16,7 +16,7 @@ def sensitivity(builder) -> dict:
         return {}
     base = builder.ref("sensitivity.base", c["base"])
     params = builder.vehicles[base][1].params
-    from solver.sensitivity import TENSOR_SCALES
+    from solver.studies.sensitivity import TENSOR_SCALES
     numeric = [k for k, v in params.items()
                if isinstance(v, (int, float)) and not isinstance(v, bool)]
     for i, name in enumerate(c["parameters"]):
@@ -108,7 +108,7 @@ def placement(builder) -> dict:
              "[lower, upper] with lower < upper")
     # variants that differ only in where the pack sits are one design space: the first
     # is swept, the label names the others (thesis: hybrids A and B, footboard and trunk)
-    from solver.placement import design_space_key
+    from solver.studies.placement import design_space_key
     variants, seen = {}, {}
     for key in c["variants"]:
         spec = builder.plan.variants[rows[key]["id"]].spec

@@ -14,7 +14,7 @@ import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from solver.errors import InputError
+from solver.base.errors import InputError
 
 from . import design_plan, quasi_steady_plan
 from .config import check_config, fail, parse_grid, roll_grid
@@ -312,7 +312,7 @@ class _Builder:
 
     def check_with_solver(self):
         """Build every variant now, so an unphysical edit stops the run before any job."""
-        from solver.variants import build_variant
+        from solver.vehicle.variants import build_variant
 
         for vid, v in self.plan.variants.items():
             try:

@@ -5,7 +5,7 @@ every problem is one InputError line naming the config file, key, value and what
 
 from __future__ import annotations
 
-from solver.errors import InputError
+from solver.base.errors import InputError
 
 from .config import fail, parse_grid
 

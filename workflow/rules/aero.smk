@@ -1,4 +1,4 @@
-# Issue 14: air against none, and longitudinal acceleration in a turn (solver/aero_studies.py).
+# Issue 14: air against none, and longitudinal acceleration in a turn (solver/studies/aero.py).
 # The plan (workflow/lib/quasi_steady_plan.py) has checked both blocks at parse time; each job
 # gets only its own block's parameters, so editing one study reruns only that study.
 

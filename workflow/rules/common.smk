@@ -10,8 +10,8 @@ ROOT = Path(workflow.basedir)
 if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))  # the solver/ next to this Snakefile is the one tracked below
 
-from solver.calibration import CALIBRATION_VEHICLE_IDS  # noqa: E402 (needs the path above)
-from solver.errors import InputError  # noqa: E402
+from solver.studies.calibration import CALIBRATION_VEHICLE_IDS  # noqa: E402 (needs the path above)
+from solver.base.errors import InputError  # noqa: E402
 from workflow.lib import plan as _plan  # noqa: E402
 from workflow.lib import validation_plan as _validation  # noqa: E402
 from workflow.lib.config import config_file_of, follow_the_main_process_config  # noqa: E402

@@ -48,7 +48,7 @@ rule limits_table:
 
 
 # Issue 15: N0 and phi10 under each printed calibration target, over the vehicles that
-# calibration.csv lists (the thesis's five machines, solver.calibration.CALIBRATION_VEHICLE_IDS),
+# calibration.csv lists (the thesis's five machines, solver.studies.calibration.CALIBRATION_VEHICLE_IDS),
 # so adding another vehicle leaves it as it is; the Q placement of every vehicle whose tabled
 # b_q lies off the steering axis (any vehicle may, so it reads them all, and calibrates the
 # program's N0 on Grand King itself, 0.5 s).

@@ -1,7 +1,7 @@
 # Model against measurement (issue 13): overlay every test file of config/measurements/ and
 # calibrate each vehicle that has tests. No measurement files, no jobs (the default config
 # ships none). Every file is checked here, at parse time: a bad one stops the run before any
-# job with one line (workflow/scripts/measurement_plan.py, solver/measure/files.py).
+# job with one line (workflow/scripts/measurement_plan.py, solver/studies/measure/files.py).
 
 import sys as _msys
 
@@ -9,7 +9,7 @@ if str(ROOT / "workflow" / "scripts") not in _msys.path:
     _msys.path.insert(0, str(ROOT / "workflow" / "scripts"))
 import measurement_plan as _mp  # noqa: E402
 
-from solver.errors import InputError as _InputError  # noqa: E402
+from solver.base.errors import InputError as _InputError  # noqa: E402
 
 MEASUREMENTS_DIR = config["measurements_dir"]
 CALIBRATION = config["calibration"]
@@ -23,7 +23,7 @@ MEASURE_CODE = [
     "workflow/scripts/measurement_overlay.py",
     "workflow/scripts/measurement_calibrate.py",
 ]
-FIGURE_CODE_MEASURE = ["matplotlibrc", "solver/io.py", "workflow/scripts/measurement_figures.py"]
+FIGURE_CODE_MEASURE = ["matplotlibrc", "solver/io/__init__.py", "workflow/scripts/measurement_figures.py"]
 MEASURE_OPTIONS = {"geometry": GEOMETRY, "equations": EQUATIONS}
 MEASUREMENT_OUTPUTS = {
     "overlays": [f"results/measurements/{t['vehicle']}/{t['test']}.csv"

@@ -17,7 +17,7 @@ from report import plan as _rp  # noqa: E402
 REPORT_PLAN = _rp.make_plan(MANIFEST, PLAN.config)
 REPORT_CONFIG = os.path.relpath(CONFIG_FILE) if os.path.isabs(CONFIG_FILE) else CONFIG_FILE
 REPORT_PACKAGE = sorted(str(p.relative_to(ROOT)) for p in (ROOT / "workflow/scripts/report").glob("*.py"))
-FIGURE_CODE = ["matplotlibrc", "solver/io.py"] + REPORT_PACKAGE  # io: the PNG writer
+FIGURE_CODE = ["matplotlibrc", "solver/io/__init__.py"] + REPORT_PACKAGE  # io: the PNG writer
 # Everything the report's code digest covers is an input, so the digest is never stale.
 REPORT_CODE = sorted(str(p.relative_to(ROOT)) for p in _ri.code_files(ROOT))
 VARIANT_FIGURE_FILES = [

@@ -173,7 +173,7 @@ rule sensitivity_figures:
         convergence="results/sensitivity/convergence.csv",
         summary="results/sensitivity/summary.json",
         tornado="results/sensitivity/tornado.csv",
-        code=["matplotlibrc", "solver/io.py", "workflow/scripts/sensitivity_figures.py"],
+        code=["matplotlibrc", "solver/io/__init__.py", "workflow/scripts/sensitivity_figures.py"],
     output:
         indices="results/figures/sensitivity/indices.png",
         convergence="results/figures/sensitivity/convergence.png",
@@ -228,7 +228,7 @@ rule placement_figures:
         summaries=[f"results/placement/{v}.json" for v in PLACEMENT.get("variants", {})],
         code=[
             "matplotlibrc",
-            "solver/io.py",
+            "solver/io/__init__.py",
             "workflow/scripts/placement_figures.py",
         ],
     output:

@@ -234,7 +234,7 @@ properties:
     type: object
     additionalProperties: false
     default: {}
-    description: the fit of each vehicle that has measurement files (solver/fitting.py)
+    description: the fit of each vehicle that has measurement files (solver/studies/fitting.py)
     properties:
       parameters:
         type: object
@@ -297,7 +297,7 @@ properties:
           scales I_f_scale / I_r_scale (each body's moments and product times one factor)
         # every continuous vehicle and tyre parameter whose +-20 % stays physical together;
         # rho_f / rho_r are left out: independently of r_f / r_r they break rho <= r; each
-        # body's inertia moments vary as one tensor (solver.sensitivity.TENSOR_SCALES): one by
+        # body's inertia moments vary as one tensor (solver.studies.sensitivity.TENSOR_SCALES): one by
         # one they break the triangle inequality in 42 % of the samples
         default: [m_f, m_r, I_f_scale, I_r_scale, I_wf, I_wr, p, a_n, epsilon_deg, r_f, r_r,
                   b_r, h_r, e_f, l_z, mu_f, f_w_f, f_w_r, C_lambda_scale_f, C_lambda_scale_r,
@@ -374,7 +374,7 @@ properties:
   aero:
     type: object
     additionalProperties: false
-    description: issue 14, a vehicle with air against none (solver/aero_studies.py)
+    description: issue 14, a vehicle with air against none (solver/studies/aero.py)
     required: [air]
     properties:
       enabled: {type: boolean, default: true}
@@ -383,7 +383,7 @@ properties:
         type: object
         additionalProperties: false
         required: [CxA, CzA, b_a, h_a]
-        description: the aerodynamic vehicle keys of the study (solver/schemas/vehicle.schema.yaml)
+        description: the aerodynamic vehicle keys of the study (solver/vehicle/vehicle.schema.yaml)
         properties:
           CxA: {type: number, minimum: 0, description: "a drag area C_x A (m^2) >= 0"}
           CzA: {type: number, minimum: 0, description: "a lift area C_z A (m^2) >= 0"}

@@ -21,7 +21,7 @@ FLAT_NM = 1e-3        # a part whose span over a_x stays below this is left out 
 
 
 # the aero table's per-case validity and reason columns (cases "none" and "air"; see
-# solver.aero_studies.aero_study); every other column is a number
+# solver.studies.aero.aero_study); every other column is a number
 AERO_BOOLS = ("valid_none", "valid_air", "valid_both")
 AERO_TEXTS = ("invalid_reason_none", "invalid_reason_air")
 

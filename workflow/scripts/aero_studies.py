@@ -1,4 +1,4 @@
-"""One issue 14 study (params kind `aero` or `accel`, solver.aero_studies): its per-state table
+"""One issue 14 study (params kind `aero` or `accel`, solver.studies.aero): its per-state table
 and its summary."""
 
 import os
@@ -8,8 +8,8 @@ from pathlib import Path
 ROOT = Path(os.getcwd()) if "snakemake" in globals() else Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 
-from solver import aero_studies  # noqa: E402
 from solver.io import write_columns, write_json  # noqa: E402
+from solver.studies import aero as aero_studies  # noqa: E402
 from solver.vehicle import load_vehicle  # noqa: E402
 
 

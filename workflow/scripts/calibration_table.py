@@ -2,11 +2,11 @@
 the calibration case (Grand King phi10 = 24.4 deg in chapter 4, 23.5 deg in chapter 5) and the
 phi10 of every published variant under it, beside the thesis's printings (GTR 19.4 / 19.5,
 p x0.8 29.2 / 29). It reads only the vehicles the thesis prints a phi10 for
-(solver.calibration.CALIBRATION_VEHICLE_IDS).
+(solver.studies.calibration.CALIBRATION_VEHICLE_IDS).
 """
 
-from solver.calibration import CALIBRATION_COLUMNS, calibration_rows
 from solver.io import write_rows
+from solver.studies.calibration import CALIBRATION_COLUMNS, calibration_rows
 from solver.vehicle import load_vehicle
 
 

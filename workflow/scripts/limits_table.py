@@ -9,8 +9,8 @@ import numpy as np
 
 from solver import load_vehicle, solve, vehicle_from_mapping
 from solver.io import write_rows
-from solver.limits import point_mass_law
-from solver.whipple import linear_steady_turn, whipple_vehicle_mapping
+from solver.studies.limits import point_mass_law
+from solver.studies.whipple import linear_steady_turn, whipple_vehicle_mapping
 
 COLUMNS = ["limit", "case", "quantity", "ours", "exact", "difference"]
 

@@ -8,8 +8,8 @@ sys.path.insert(0, os.getcwd())   # the workflow's solver/ (the copy the rules t
 import yaml  # noqa: E402
 
 from solver import io, load_vehicle, vehicle_from_mapping  # noqa: E402
-from solver.fitting import calibrate, calibrated_yaml  # noqa: E402
-from solver.measure import read_measurement  # noqa: E402
+from solver.studies.fitting import calibrate, calibrated_yaml  # noqa: E402
+from solver.studies.measure import read_measurement  # noqa: E402
 
 
 def main(inputs, outputs, params):

@@ -20,7 +20,7 @@ if (ROOT / "matplotlibrc").exists():
     matplotlib.rc_file(ROOT / "matplotlibrc")
 
 from solver.io import read_columns, read_json, write_png  # noqa: E402
-from solver.measure.files import COLUMNS, OUTPUTS  # noqa: E402
+from solver.studies.measure.files import COLUMNS, OUTPUTS  # noqa: E402
 
 LABEL = {"roll_deg": "roll φ (deg)", "steer_deg": "steer δ (deg)",
          "steering_torque_Nm": "steering torque τ (N m)"}

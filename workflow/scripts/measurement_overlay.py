@@ -6,8 +6,8 @@ import sys
 sys.path.insert(0, os.getcwd())   # the workflow's solver/ (the copy the rules track)
 
 from solver import io, load_vehicle  # noqa: E402
-from solver.measure import read_measurement  # noqa: E402
-from solver.measure.overlay import overlay_table, residual_stats  # noqa: E402
+from solver.studies.measure import read_measurement  # noqa: E402
+from solver.studies.measure.overlay import overlay_table, residual_stats  # noqa: E402
 
 
 def main(inputs, outputs, params):

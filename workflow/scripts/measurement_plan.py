@@ -1,18 +1,18 @@
 """Which measurement jobs a run has: read at parse time, so a bad file stops the run first.
 
 `plan(measurement_dir, vehicle_files, calibration)` checks every
-`<measurement_dir>/<vehicle_id>/<test>.csv` (solver.measure.files) and returns the tests and the
-vehicles to calibrate; InputError (one line) on the first bad file. No files, no jobs.
+`<measurement_dir>/<vehicle_id>/<test>.csv` (solver.studies.measure.files) and returns the tests
+and the vehicles to calibrate; InputError (one line) on the first bad file. No files, no jobs.
 """
 
 from __future__ import annotations
 
 from pathlib import Path
 
-from solver.errors import InputError
-from solver.fitting import TIED
-from solver.measure import OUTPUTS, discover_measurements
-from solver.vehicle_keys import crown_alternatives, vehicle_schema
+from solver.base.errors import InputError
+from solver.studies.fitting import TIED
+from solver.studies.measure import OUTPUTS, discover_measurements
+from solver.vehicle.keys import crown_alternatives, vehicle_schema
 
 
 def plan(measurement_dir, vehicle_files: dict, calibration: dict, config_file="config") -> dict:

@@ -1,5 +1,5 @@
 """One powertrain variant's battery-pack sweep: the (x, z) grid over the envelope, the thesis's
-three positions and the optimum, solved in batches (solver.placement)."""
+three positions and the optimum, solved in batches (solver.studies.placement)."""
 
 import os
 import sys
@@ -10,8 +10,8 @@ import numpy as np
 ROOT = Path(os.getcwd()) if "snakemake" in globals() else Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 
-from solver import placement as pl  # noqa: E402
 from solver.io import write_columns, write_json  # noqa: E402
+from solver.studies import placement as pl  # noqa: E402
 from solver.vehicle import load_vehicle  # noqa: E402
 
 COLUMNS = ("x_m", "z_m", "y_m", *pl.OUTPUTS, "front_share")

@@ -5,9 +5,9 @@ the share of the difference between our model and the thesis's program that the 
 explains. The program's N0 is calibrated on Grand King (NaN without it in the run).
 """
 
-from solver.calibration import CALIBRATION_VEHICLE
 from solver.io import write_rows
-from solver.reproduction import Q_PLACEMENT_COLUMNS, program_nominal_load, q_placement_rows
+from solver.studies.calibration import CALIBRATION_VEHICLE
+from solver.studies.reproduction import Q_PLACEMENT_COLUMNS, program_nominal_load, q_placement_rows
 from solver.vehicle import load_vehicle
 
 

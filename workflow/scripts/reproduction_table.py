@@ -2,9 +2,9 @@
 
 For every flat-road variant of the vehicles the thesis gives phi10 for (config), phi10 and the
 Fig 5-15 speed (R = 30 m, roll = 15 deg) with our model (the run's options) beside the same with
-the appendix program's choices (solver.reproduction: thesis geometry, appendix equations, its
-rear Magic-Formula inversion with the front tyre's D0 (`Dyr/D0f`, docs/MODEL.md §8.3) and Q at the
-tabled b_q). N0 is recalibrated on the same single published case (Grand King phi10 =
+the appendix program's choices (solver.studies.reproduction: thesis geometry, appendix equations,
+its rear Magic-Formula inversion with the front tyre's D0 (`Dyr/D0f`, docs/MODEL.md §8.3) and Q at
+the tabled b_q). N0 is recalibrated on the same single published case (Grand King phi10 =
 24.4 deg), so every other number is a prediction of "the thesis's program". A diagnostic of the
 thesis, never used for our studies.
 """
@@ -13,8 +13,8 @@ import math
 
 from solver import load_vehicle, phi10, solve
 from solver.io import write_json, write_rows
-from solver.reproduction import PROGRAM_OPTIONS, program_nominal_load, program_vehicle
-from solver.variants import build_variant
+from solver.studies.reproduction import PROGRAM_OPTIONS, program_nominal_load, program_vehicle
+from solver.vehicle.variants import build_variant
 
 COLUMNS = ["variant", "phi10_ours_deg", "speed_ours_kmh", "phi10_thesis_program_deg",
            "speed_thesis_program_kmh"]

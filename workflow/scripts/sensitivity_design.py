@@ -15,8 +15,8 @@ import numpy as np
 ROOT = Path(os.getcwd()) if "snakemake" in globals() else Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 
-from solver import sensitivity as sa  # noqa: E402
 from solver.io import write_bytes  # noqa: E402
+from solver.studies import sensitivity as sa  # noqa: E402
 
 
 def design_rows(design):

@@ -10,8 +10,8 @@ import numpy as np
 ROOT = Path(os.getcwd()) if "snakemake" in globals() else Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 
-from solver import sensitivity as sa  # noqa: E402
 from solver.io import read_table, write_json, write_rows  # noqa: E402
+from solver.studies import sensitivity as sa  # noqa: E402
 
 HEADER = ("output", "parameter", "rank", "S1", "S1_low", "S1_high", "ST", "ST_low", "ST_high")
 

@@ -17,7 +17,7 @@ if (ROOT / "matplotlibrc").exists():
     matplotlib.rc_file(ROOT / "matplotlibrc")
 
 from solver.io import read_json, read_table, write_png  # noqa: E402
-from solver.sensitivity import OUTPUTS  # noqa: E402
+from solver.studies.sensitivity import OUTPUTS  # noqa: E402
 
 TOP = 10          # parameters shown per output
 

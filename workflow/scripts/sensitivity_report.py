@@ -11,7 +11,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from solver.io import read_json, read_table
-from solver.sensitivity import OUTPUTS
+from solver.studies.sensitivity import OUTPUTS
 
 POSITIONS = {"engine_bay": "engine bay", "footboard": "footboard", "trunk": "trunk",
              "optimum": "optimum"}

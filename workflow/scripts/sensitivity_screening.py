@@ -11,8 +11,8 @@ import numpy as np
 ROOT = Path(os.getcwd()) if "snakemake" in globals() else Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 
-from solver import sensitivity as sa  # noqa: E402
 from solver.io import write_rows  # noqa: E402
+from solver.studies import sensitivity as sa  # noqa: E402
 from solver.vehicle import load_vehicle  # noqa: E402
 
 MORRIS_HEADER = ("output", "parameter", "mu", "mu_star", "sigma")

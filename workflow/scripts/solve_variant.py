@@ -5,7 +5,7 @@ import numpy as np
 
 from solver import SCALAR_FIELDS, load_vehicle, phi10, solve
 from solver.io import TABLE_DIGITS, Map, write_columns, write_json, write_rows
-from solver.variants import build_variant
+from solver.vehicle.variants import build_variant
 
 
 def main(inputs, outputs, params):

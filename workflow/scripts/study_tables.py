@@ -72,7 +72,7 @@ def options(study, data, params, inputs):
 
 def posture(study, data, params, inputs):
     from solver import load_vehicle, solve
-    from solver.variants import build_variant
+    from solver.vehicle.variants import build_variant
 
     radii = [float(r) for r in params.line_radii]
     check = study["speed_check"]

@@ -379,7 +379,7 @@ class Context:
         return out
 
     def model(self) -> dict:
-        from solver.metrics import DEFINITIONS
+        from solver.studies.metrics import DEFINITIONS
 
         files = list(self.vehicle_files.items())
         vt = ri.vehicle_tables(files)

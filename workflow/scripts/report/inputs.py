@@ -66,7 +66,7 @@ def vehicle_params(path: Path) -> dict:
     from solver import load_vehicle
 
     vehicle = load_vehicle(str(path))
-    # keys filled by solver.estimates (not in the file) are marked in the vehicle table
+    # keys filled by solver.vehicle.estimates (not in the file) are marked in the vehicle table
     return {**vehicle.params, "_estimated": tuple(r["key"] for r in vehicle.estimated)}
 
 

@@ -13,7 +13,7 @@ def run(main, sm) -> None:
     cwd = os.getcwd()
     if cwd not in sys.path:
         sys.path.insert(0, cwd)
-    from solver.heap import keep_freed_heap
+    from solver.base.heap import keep_freed_heap
     keep_freed_heap()
     summary = main(sm.input, sm.output, sm.params)
     if sm.log:

@@ -1,8 +1,8 @@
-"""The dashboard and tornado metrics (solver.metrics) of the plan's variants.
+"""The dashboard and tornado metrics (solver.studies.metrics) of the plan's variants.
 
 One job solves every variant's metrics and writes results/tables/metrics.csv (long format:
 variant, quantity, corner, radius_m, value, unit, valid; value blank when not valid). Variants
-under the same model options are solved as one batch (solver.metrics.fleet_metrics): the 29
+under the same model options are solved as one batch (solver.studies.metrics.fleet_metrics): the 29
 variants of the default config take about 0.2 s together, where one job per variant spent
 about 0.5 s each on its own start-up. A batch gives each vehicle the bits it gets alone (every
 state is solved independently), so adding a vehicle changes no other vehicle's row.
@@ -20,8 +20,8 @@ def variants_metrics(jobs: dict, corners: list[dict], line_radius_m: float,
                      gradient_radius_m: float) -> dict[str, list[dict]]:
     """{variant: its metric records} for the solve jobs `jobs` ({variant: solve job})."""
     from solver import load_vehicle
-    from solver.metrics import fleet_metrics
-    from solver.variants import build_variant
+    from solver.studies.metrics import fleet_metrics
+    from solver.vehicle.variants import build_variant
 
     groups: dict[tuple, list[str]] = {}
     for vid, job in jobs.items():

@@ -8,7 +8,7 @@ or study variant appears without template changes.
 
 from __future__ import annotations
 
-from solver.metrics import GRADIENT_RADIUS_M, LINE_RADIUS_M, REFERENCE_CORNERS
+from solver.studies.metrics import GRADIENT_RADIUS_M, LINE_RADIUS_M, REFERENCE_CORNERS
 
 TORQUE_RADII_M = (10.0, 50.0, 150.0)
 TORQUE_VEHICLE = "grand_king"

@@ -1,0 +1,1 @@
+"""Base layer: errors, rotations, grids and process settings; no physics, no vehicle."""
