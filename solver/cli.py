@@ -102,6 +102,8 @@ def build_parser():
     state.add_argument("--steer", type=_number("--steer", -89.999, 90), help="steer (deg)")
     state.add_argument("--speed", type=_number("--speed", 0, low_open=True),
                        help="speed (km/h)")
+    state.add_argument("--lateral-accel", type=_number("--lateral-accel", 0, low_open=True),
+                       help="lateral acceleration V^2/(R g) (g), with --speed")
     grid = sub.add_parser("map", parents=[common], help="a roll x radius grid as CSV")
     grid.add_argument("--roll", type=_grid("--roll", **ROLL), default="0:30:0.5")
     grid.add_argument("--radius", type=_grid("--radius", **RADIUS), default="5:300:5")
@@ -110,16 +112,20 @@ def build_parser():
 
 
 def _state(args, vehicle):
-    given = {k for k in ("roll", "radius", "steer", "speed") if getattr(args, k) is not None}
-    pairs = ({"roll", "radius"}, {"roll", "steer"}, {"speed", "radius"})
+    given = {k for k in ("roll", "radius", "steer", "speed", "lateral_accel")
+             if getattr(args, k) is not None}
+    pairs = ({"roll", "radius"}, {"roll", "steer"}, {"speed", "radius"},
+             {"speed", "lateral_accel"})
     if given not in pairs:
+        got = ", ".join("--" + k.replace("_", "-") for k in sorted(given)) or "none"
         raise InputError("state: give exactly one of --roll with --radius, --roll with --steer, "
-                         f"or --speed with --radius (got {', '.join(sorted(given)) or 'none'})")
+                         f"--speed with --radius, or --speed with --lateral-accel (got {got})")
     if args.steer == 0:
         raise InputError("state: --steer 0: a straight run has no turn radius; expected a "
                          "non-zero steer angle")
     states = solve(vehicle, roll_deg=args.roll, radius_m=args.radius, steer_deg=args.steer,
-                   speed_kmh=args.speed, bank_deg=args.bank, geometry=args.geometry,
+                   speed_kmh=args.speed, lateral_accel_g=args.lateral_accel,
+                   bank_deg=args.bank, geometry=args.geometry,
                    equations=args.equations, accel_mps2=args.accel,
                    air_density_kg_m3=args.air_density)
     record = states.record(0)

@@ -78,6 +78,8 @@ class States:
         for k in SCALAR_FIELDS:
             value = self.fields[k][i]
             out[k] = value.item() if hasattr(value, "item") else value
+        value = self.fields["lateral_accel_g"][i]
+        out["lateral_accel_g"] = value.item() if hasattr(value, "item") else value
         out["torque_parts"] = {p: out[f"tau_{p}"] for p in ALL_TORQUE_PARTS}
         out["forces"] = {k: out[k] for k in ("N_f", "N_r", "F_f", "F_r", "S_f", "S_r")}
         out["points"] = {k: [float(c) for c in v[i]] for k, v in self.points.items()}
@@ -85,10 +87,15 @@ class States:
 
 
 def solve(vehicle, *, roll_deg=None, radius_m=None, steer_deg=None, speed_kmh=None,
-          accel_mps2=0.0, bank_deg=0.0, geometry=Options.geometry, equations="printed",
-          tyres="magic_formula", tol=TOLERANCE, phi10_deg=None, rear_d0_typo=False,
-          air_density_kg_m3=AIR_DENSITY_KG_M3) -> States:
-    """Solve steady turns for arrays of inputs (one of three input pairs).
+          lateral_accel_g=None, accel_mps2=0.0, bank_deg=0.0, geometry=Options.geometry,
+          equations="printed", tyres="magic_formula", tol=TOLERANCE, phi10_deg=None,
+          rear_d0_typo=False, air_density_kg_m3=AIR_DENSITY_KG_M3) -> States:
+    """Solve steady turns for arrays of inputs (one of four input pairs).
+
+    The pairs are (roll, radius), (roll, steer), (speed, radius) and (speed, lateral
+    acceleration): `lateral_accel_g` a_y = V^2 / (R g), with R the path's horizontal radius on a
+    flat or a banked road alike, is solved as the speed and the radius R = V^2 / (a_y g); every
+    state reports the a_y it has, V psi' / g, as `lateral_accel_g`.
 
     `vehicle` is a Vehicle or a solver.kernel.batch.VehicleBatch, whose parameter arrays broadcast
     against the inputs like one more input (every state of an unphysical sample is invalid,
@@ -99,11 +106,30 @@ def solve(vehicle, *, roll_deg=None, radius_m=None, steer_deg=None, speed_kmh=No
     constant-speed limit (a_x = 0), the line of the characteristic chart.
     """
     check_accel(vehicle, accel_mps2)
+    if lateral_accel_g is not None:
+        radius_m = radius_for_lateral_accel(speed_kmh, lateral_accel_g,
+                                            given=(roll_deg, radius_m, steer_deg))
     return _solve(vehicle, roll_deg=roll_deg, radius_m=radius_m, steer_deg=steer_deg,
                   speed_kmh=speed_kmh, accel_mps2=accel_mps2, bank_deg=bank_deg,
                   geometry=geometry, equations=equations, tyres=tyres, tol=tol,
                   phi10_deg=phi10_deg, rear_d0_typo=rear_d0_typo,
                   air_density_kg_m3=air_density_kg_m3)
+
+
+def radius_for_lateral_accel(speed_kmh, lateral_accel_g, given=(None, None, None)):
+    """R = V^2 / (a_y g) (m) for speeds (km/h) and lateral accelerations (g), broadcast; one-line
+    InputError for a value that is not a positive finite number or for a second input pair."""
+    if speed_kmh is None or any(v is not None for v in given):
+        raise InputError("lateral_accel_g: give it with speed_kmh alone (not with roll, radius "
+                         "or steer)")
+    a_y = np.asarray(lateral_accel_g, dtype=float)
+    speed = np.asarray(speed_kmh, dtype=float) / 3.6
+    if not (np.all(np.isfinite(a_y)) and np.all(a_y > 0)):
+        raise InputError(f"lateral_accel_g {lateral_accel_g!r}: expected positive finite "
+                         "numbers (g)")
+    if not (np.all(np.isfinite(speed)) and np.all(speed > 0)):
+        raise InputError(f"speed_kmh {speed_kmh!r}: expected positive finite numbers (km/h)")
+    return speed * speed / (a_y * G)
 
 
 def check_accel(vehicle, accel_mps2):
@@ -246,6 +272,7 @@ def _report(st, problem, options, tol):
         "roll_deg": given["roll"] if "roll" in given else np.degrees(st["phi"]),
         "radius_m": given["radius"] if "radius" in given else st["radius"],
         "speed_kmh": speed * 3.6, "speed_mps": speed, "yaw_rate": yaw_n,
+        "lateral_accel_g": speed * yaw_n / G,
         "steer_deg": given["steer"] if "steer" in given else np.degrees(st["delta"]),
         "kinematic_steer_deg": np.degrees(Delta),
         "front_camber_deg": np.degrees(geom.beta), "pitch_deg": np.degrees(geom.pitch),
