@@ -137,12 +137,8 @@ reproduction:
 sensitivity:
   enabled: true
   base: grand_king
-  spread: 0.2             # every parameter uniform over nominal x (1 -+ spread)
-  # per-parameter [lower, upper] in the parameter's own unit. The wheel radii keep the crown
-  # radius (rho_f 0.264, rho_r 0.260 m) inside the wheel: -20 % would give rho > r.
-  ranges:
-    r_f: [0.270, 0.3588]  # -9.7 % .. +20 %
-    r_r: [0.265, 0.366]   # -13.1 % .. +20 %
+  spread: 0.2             # every parameter uniform over nominal x (1 -+ spread), inside its
+  #                         usual range; the tyres as wheel radius r and crown radius t = r - rho
   sample_size: 1024       # N base samples (a power of two); N (d + 2) vehicles are solved
   chunks: 4               # jobs the samples are sharded into (changes no result)
 

@@ -139,9 +139,7 @@ def test_vehicle_outputs_equal_per_vehicle_solves(grand_king):
         assert abs(at["steer_deg"]) < 1e-5
 
 
-def test_every_sample_of_the_default_design_is_a_physical_vehicle():
-    """Each body's tensor varies as a whole (TENSOR_SCALES): moments varied one by one broke
-    the triangle inequality in 42 % of the samples, which the batch marks unphysical."""
+def _default_design():
     import copy
 
     import yaml
@@ -150,11 +148,63 @@ def test_every_sample_of_the_default_design_is_a_physical_vehicle():
 
     config = yaml.safe_load((ROOT / "config/config.yaml").read_text(encoding="utf-8"))
     design = build_plan(copy.deepcopy(config)).sensitivity["design"]
-    rows = sa.design_rows(*sa.sobol_design(design["bounds"], 256, design["seed"]))
+    rows = sa.design_rows(*sa.sobol_design(design["bounds"], design["sample_size"],
+                                           design["seed"]))
     base = load_vehicle(ROOT / design["vehicle_file"])
-    batch = sa._batch(base, design["names"], rows)
+    return design, rows, base, sa._batch(base, design["names"], rows)
+
+
+def test_every_sample_of_the_complete_default_design_is_a_physical_vehicle():
+    """All N (d + 2) rows of the default Saltelli design: a dropped sample would break the
+    design, so the bounds must keep every one physical (each body's tensor varies as a whole,
+    the tyre as its wheel and crown radii)."""
+    design, rows, _, batch = _default_design()
+    assert rows.shape == (design["sample_size"] * (len(design["names"]) + 2),
+                          len(design["names"]))
     assert batch.physical.all(), sorted(set(batch.reasons[~batch.physical]))
-    assert 25 <= len(design["names"])
+    assert {"r_f", "t_f", "r_r", "t_r"} <= set(design["names"]) and len(design["names"]) >= 27
+
+
+def test_every_sample_of_the_default_design_lies_in_the_usual_ranges():
+    """Every vehicle key a sample sets, the crown radii t = r - rho included, lies inside the
+    vehicle schema's usual range (x-usual): the sampled vehicles are ones that could exist."""
+    from solver.vehicle.keys import properties
+
+    _, _, base, batch = _default_design()
+    props = properties()
+    values = {**batch.arrays}
+    for wheel in ("f", "r"):
+        r = values.get(f"r_{wheel}", base.params[f"r_{wheel}"])
+        values[f"t_{wheel}"] = r - values.get(f"rho_{wheel}", base.params[f"rho_{wheel}"])
+    checked = []
+    for key, array in values.items():
+        usual = props.get(key, {}).get("x-usual")
+        if usual is None:
+            continue
+        array = np.broadcast_to(array, batch.shape)
+        assert usual[0] <= array.min() and array.max() <= usual[1], (key, usual,
+                                                                      array.min(), array.max())
+        checked.append(key)
+    assert {"t_f", "t_r", "r_f", "m_f", "I_xr"} <= set(checked)
+
+
+def test_a_crown_radius_moves_rho_and_a_wheel_radius_keeps_the_crown(grand_king):
+    t_f = grand_king["r_f"] - grand_king["rho_f"]
+    batch = sa._batch(grand_king, ["r_f", "t_f"], [[0.30, t_f], [grand_king["r_f"], 0.05]])
+    np.testing.assert_allclose(batch.arrays["rho_f"], [0.30 - t_f, grand_king["r_f"] - 0.05])
+    assert list(sa.nominal_values(grand_king, ["t_f"])) == [t_f]
+    only_r = sa._batch(grand_king, ["r_f"], [[0.30]])
+    np.testing.assert_allclose(only_r.arrays["rho_f"], [0.30 - t_f])
+
+
+def test_bounds_are_the_spread_inside_the_usual_range(grand_king):
+    from solver.vehicle.keys import properties
+
+    bounds, clipped = sa.parameter_bounds(grand_king, ["m_f", "t_f"], 0.2)
+    np.testing.assert_allclose(bounds[0], [0.8 * grand_king["m_f"], 1.2 * grand_king["m_f"]])
+    # a spread of 90 % reaches below the crown radius's usual lower end, which then bounds it
+    bounds, clipped = sa.parameter_bounds(grand_king, ["t_f"], 0.9)
+    assert bounds[0][0] == properties()["t_f"]["x-usual"][0] and "t_f" in clipped
 
 
 def test_a_tensor_scale_scales_the_body_s_moments_and_product(grand_king):

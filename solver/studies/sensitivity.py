@@ -206,21 +206,92 @@ TENSOR_SCALES = {"I_f_scale": ("I_xf", "I_yf", "I_zf", "I_xzf"),
                  "I_r_scale": ("I_xr", "I_yr", "I_zr", "I_xzr")}
 
 
+# A tyre is a wheel radius r and a crown radius t = r - rho (the torus's tube radius), and a
+# designer picks each on its own: a larger wheel with the same tyre section, or a rounder or
+# flatter crown on the same wheel. So the study varies r_w and t_w, and rho_w = r_w - t_w
+# follows; varying r alone (rho kept) would make the crown radius run from 6 to 95 mm over
+# +-20 % of Grand King's front wheel, tyres no one makes.
+CROWN_RADII = {"t_f": ("r_f", "rho_f"), "t_r": ("r_r", "rho_r")}
+
+
 def nominal_values(base, names):
-    """The base vehicle's value of each study parameter (1 for a tensor scale)."""
-    return np.array([1.0 if k in TENSOR_SCALES else float(base.params[k]) for k in names])
+    """The base vehicle's value of each study parameter (1 for a tensor scale, r - rho for a
+    crown radius)."""
+    def nominal(name):
+        if name in TENSOR_SCALES:
+            return 1.0
+        if name in CROWN_RADII:
+            radius, rho = CROWN_RADII[name]
+            return float(base.params[radius]) - float(base.params[rho])
+        return float(base.params[name])
+    return np.array([nominal(k) for k in names])
+
+
+def study_parameters(base):
+    """The names the study can vary for `base`: its numeric keys, the tensor scales and the
+    crown radii."""
+    numeric = [k for k, v in base.params.items()
+               if isinstance(v, (int, float)) and not isinstance(v, bool)]
+    return sorted(numeric) + sorted(TENSOR_SCALES) + sorted(CROWN_RADII)
+
+
+def usual_range(name):
+    """The schema's usual range (x-usual) of a study parameter, or None (a tensor scale: its
+    moments keep their shape, so their usual ranges bound the scale; see parameter_bounds)."""
+    from ..vehicle.keys import properties
+    prop = properties().get(name, {})
+    usual = prop.get("x-usual")
+    return (float(usual[0]), float(usual[1])) if usual else None
+
+
+def parameter_bounds(base, names, spread, ranges=None):
+    """[lower, upper] per parameter: the nominal value times (1 -+ spread), intersected with the
+    schema's usual range of the key (for a tensor scale, of every moment it scales), unless
+    `ranges` gives the parameter's bounds outright. Returns (bounds (d, 2), clipped: {name:
+    (lower, upper) of the +-spread interval before the intersection} for each parameter the
+    usual range cut)."""
+    ranges = ranges or {}
+    bounds, clipped = [], {}
+    for name, nominal in zip(names, nominal_values(base, names), strict=True):
+        if name in ranges:
+            bounds.append([float(ranges[name][0]), float(ranges[name][1])])
+            continue
+        low, high = sorted((nominal * (1 - spread), nominal * (1 + spread)))
+        usual = []
+        if name in TENSOR_SCALES:
+            for key in TENSOR_SCALES[name]:
+                moment, key_usual = float(base.params.get(key, 0.0)), usual_range(key)
+                if key_usual and moment > 0:
+                    usual.append((key_usual[0] / moment, key_usual[1] / moment))
+        elif usual_range(name):
+            usual.append(usual_range(name))
+        new_low = max([low] + [u[0] for u in usual])
+        new_high = min([high] + [u[1] for u in usual])
+        if (new_low, new_high) != (low, high):
+            clipped[name] = (low, high)
+        bounds.append([new_low, new_high])
+    return np.array(bounds, dtype=float), clipped
 
 
 def _batch(base, names, values):
-    """The samples as a batch of shape (samples,), tensor scales applied to their keys."""
+    """The samples as a batch of shape (samples,): tensor scales applied to their keys, crown
+    radii turned into rho = r - t (the wheel radius the sample's or the base's)."""
     values = np.asarray(values, dtype=float)
     arrays = {}
+    crowns = {}
     for i, name in enumerate(names):
         if name in TENSOR_SCALES:
             for key in TENSOR_SCALES[name]:
                 arrays[key] = float(base.params.get(key, 0.0)) * values[:, i]
+        elif name in CROWN_RADII:
+            crowns[name] = values[:, i]
         else:
             arrays[name] = values[:, i]
+    for crown, (radius, rho) in CROWN_RADII.items():
+        if crown in crowns or radius in arrays:
+            r = arrays.get(radius, float(base.params[radius]))
+            t = crowns.get(crown, float(base.params[radius]) - float(base.params[rho]))
+            arrays[rho] = r - t + np.zeros_like(values[:, 0])
     return vehicle_batch(base, **arrays)
 
 

@@ -15,25 +15,19 @@ def sensitivity(builder) -> dict:
     if c is None:
         return {}
     base = builder.ref("sensitivity.base", c["base"])
-    params = builder.vehicles[base][1].params
-    from solver.studies.sensitivity import TENSOR_SCALES
-    numeric = [k for k, v in params.items()
-               if isinstance(v, (int, float)) and not isinstance(v, bool)]
+    vehicle = builder.vehicles[base][1]
+    from solver.studies.sensitivity import TENSOR_SCALES, parameter_bounds, study_parameters
+    known = study_parameters(vehicle)
     for i, name in enumerate(c["parameters"]):
-        if name not in numeric and name not in TENSOR_SCALES:
+        if name not in known:
             fail(builder.file, f"sensitivity.parameters[{i}]", name,
-                 f"a numeric parameter of {base} or a tensor scale (one of: "
-                 f"{', '.join(sorted(numeric) + sorted(TENSOR_SCALES))})")
+                 f"a numeric parameter of {base}, a tensor scale or a crown radius (one of: "
+                 f"{', '.join(known)})")
         for scale, keys in TENSOR_SCALES.items():
             if name in keys and scale in c["parameters"]:
                 fail(builder.file, f"sensitivity.parameters[{i}]", name,
                      f"a parameter not also varied by {scale} (which scales "
                      f"{', '.join(keys)})")
-    bounds = []
-    for name in c["parameters"]:
-        nominal = 1.0 if name in TENSOR_SCALES else float(params[name])
-        low, high = sorted((nominal * (1 - c["spread"]), nominal * (1 + c["spread"])))
-        bounds.append([low, high])
     for name, (low, high) in c["ranges"].items():
         if name not in c["parameters"]:
             fail(builder.file, f"sensitivity.ranges.{name}", name,
@@ -41,7 +35,9 @@ def sensitivity(builder) -> dict:
         if not low < high:
             fail(builder.file, f"sensitivity.ranges.{name}", [low, high],
                  "[lower, upper] with lower < upper")
-        bounds[c["parameters"].index(name)] = [float(low), float(high)]
+    # +-spread of the base, intersected with the schema's usual range of each key
+    bounds, _ = parameter_bounds(vehicle, c["parameters"], c["spread"], c["ranges"])
+    bounds = bounds.tolist()
     for i, (low, high) in enumerate(bounds):
         if not low < high:
             fail(builder.file, f"sensitivity.parameters[{i}]", c["parameters"][i],

@@ -293,21 +293,23 @@ properties:
         minItems: 2
         uniqueItems: true
         items: {type: string}
-        description: a list of at least two distinct numeric vehicle parameters, or the tensor
-          scales I_f_scale / I_r_scale (each body's moments and product times one factor)
-        # every continuous vehicle and tyre parameter whose +-20 % stays physical together;
-        # rho_f / rho_r are left out: independently of r_f / r_r they break rho <= r; each
-        # body's inertia moments vary as one tensor (solver.studies.sensitivity.TENSOR_SCALES): one by
+        description: a list of at least two distinct numeric vehicle parameters, the tensor
+          scales I_f_scale / I_r_scale (each body's moments and product times one factor) or
+          the crown radii t_f / t_r (t = r - rho; rho follows the sampled r and t)
+        # every continuous vehicle and tyre parameter a designer chooses; a tyre is its wheel
+        # radius r and crown radius t, each varied on its own (rho = r - t follows); each body's
+        # inertia moments vary as one tensor (solver.studies.sensitivity.TENSOR_SCALES): one by
         # one they break the triangle inequality in 42 % of the samples
         default: [m_f, m_r, I_f_scale, I_r_scale, I_wf, I_wr, p, a_n, epsilon_deg, r_f, r_r,
-                  b_r, h_r, e_f, l_z, mu_f, f_w_f, f_w_r, C_lambda_scale_f, C_lambda_scale_r,
-                  C_phi_f, C_phi_r, t0_f, t0_r, M1_f, M1_r]
+                  t_f, t_r, b_r, h_r, e_f, l_z, mu_f, f_w_f, f_w_r, C_lambda_scale_f,
+                  C_lambda_scale_r, C_phi_f, C_phi_r, t0_f, t0_r, M1_f, M1_r]
       spread:
         type: number
         exclusiveMinimum: 0
         exclusiveMaximum: 1
         default: 0.2
-        description: a relative spread in (0, 1)
+        description: a relative spread in (0, 1); the bounds are nominal x (1 -+ spread)
+          intersected with the vehicle schema's usual range (x-usual) of each key
       ranges:
         type: object
         default: {}
