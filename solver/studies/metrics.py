@@ -61,13 +61,13 @@ LINE_ITERATIONS = 30        # Illinois steps on the bracket; stops earlier at LI
 LINE_TOL_DEG = 1e-7
 
 
-def _samples(vehicle) -> VehicleBatch:
+def samples_of(vehicle) -> VehicleBatch:
     """A batch of shape (n,): a VehicleBatch as it is (flattened), a Vehicle as one sample."""
     batch = as_batch(vehicle)
     return batch.take(np.arange(max(batch.size, 1)))
 
 
-def _column(batch: VehicleBatch) -> VehicleBatch:
+def as_column(batch: VehicleBatch) -> VehicleBatch:
     """The same samples as shape (n, 1), to broadcast against a row of inputs."""
     n = batch.size
     return VehicleBatch(batch.base, {k: a.reshape(n, 1) for k, a in batch.arrays.items()},
@@ -88,7 +88,7 @@ def batch_metrics(vehicle, *, quantities=QUANTITIES, corners=REFERENCE_CORNERS,
     """{(quantity, corner key or ''): array (n,)} for the samples of `vehicle`, NaN where the
     metric has no valid value; only the `quantities` asked for are solved."""
     _check_options(options)
-    batch = _samples(vehicle)
+    batch = samples_of(vehicle)
     out = {}
     p10 = phi10(batch, resolution_deg=phi10_resolution_deg, **options)
     if "phi10" in quantities:
@@ -103,12 +103,12 @@ def batch_metrics(vehicle, *, quantities=QUANTITIES, corners=REFERENCE_CORNERS,
     lines = [q for q in LINE_FIELDS if q in quantities]
     if lines:
         top = np.where(np.isfinite(p10), p10, 0.0)
-        speeds = _line_speeds(batch, [LINE_FIELDS[q] for q in lines], line_radius_m, top,
+        speeds = line_speeds(batch, [LINE_FIELDS[q] for q in lines], line_radius_m, top,
                               options)
         out.update({(q, ""): v for q, v in zip(lines, speeds, strict=True)})
     if "torque_gradient" in quantities or "roll_gradient" in quantities:
         rolls = gradient_roll_deg + np.array([-gradient_step_deg, gradient_step_deg])
-        st = solve(_column(batch), roll_deg=rolls[None, :], radius_m=gradient_radius_m,
+        st = solve(as_column(batch), roll_deg=rolls[None, :], radius_m=gradient_radius_m,
                    phi10_deg=np.inf, **options)
         a_y = st["speed_mps"] ** 2 / gradient_radius_m / G
         da = a_y[:, 1] - a_y[:, 0]
@@ -122,7 +122,7 @@ def batch_metrics(vehicle, *, quantities=QUANTITIES, corners=REFERENCE_CORNERS,
     return {k: np.asarray(v, dtype=float).reshape(batch.size) for k, v in out.items()}
 
 
-def _line_speeds(batch, fields, radius_m, top_deg, options):
+def line_speeds(batch, fields, radius_m, top_deg, options):
     """For each field, the speed (km/h) at its first sign change along R_c = radius_m.
 
     The 0.5 deg roll scan is solved in blocks of LINE_BLOCK rolls, each for the samples whose
@@ -142,7 +142,7 @@ def _line_speeds(batch, fields, radius_m, top_deg, options):
     while start < k - 1 and open_.size:
         stop = min(k, start + LINE_BLOCK + 1)          # one roll of overlap: pairs span blocks
         part = rolls[start:stop]
-        st = solve(_column(batch.take(open_)), roll_deg=part[None, :], radius_m=radius_m,
+        st = solve(as_column(batch.take(open_)), roll_deg=part[None, :], radius_m=radius_m,
                    phi10_deg=np.inf, **options)
         valid[open_, start:stop] = st["valid"] & (part[None, :] <= top_deg[open_, None] + 1e-9)
         for f in fields:
