@@ -1,6 +1,8 @@
 # Steady-cornering studies (Lin 2009 after Cossalter, Doria & Lot 1999).
 # `snakemake --cores 2` solves every vehicle and study variant in config/ and renders
-# reports/report.html. Layout: workflow/rules/*.smk (rules), workflow/scripts/*.py (code).
+# reports/report.html. Layout: workflow/rules/*.smk (rules), workflow/lib/ (the planners, run
+# while Snakemake parses), workflow/scripts/*.py (one wrapper per job) and workflow/scripts/lib/
+# (the jobs' code).
 
 from snakemake.utils import min_version
 

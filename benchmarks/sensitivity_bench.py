@@ -25,7 +25,7 @@ import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
-sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
+sys.path.insert(0, str(ROOT / "workflow" / "scripts"))  # the jobs' package `lib`
 
 from solver import states  # noqa: E402
 from solver.studies import sensitivity as sa  # noqa: E402
@@ -77,7 +77,7 @@ def run(sample_size, chunks, cores):
     f = np.concatenate([r[0] for r in results])
     cpu_chunks = sum(r[1] for r in results)
     n_states = sum(r[2] for r in results)
-    from sensitivity_estimate import estimate
+    from lib.sensitivity_estimate import estimate
     t1, c1 = time.perf_counter(), time.process_time()
     estimate(f, design, est)
     wall_est, cpu_est = time.perf_counter() - t1, time.process_time() - c1

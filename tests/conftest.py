@@ -17,6 +17,12 @@ from pathlib import Path
 import pytest
 
 REPO = Path(__file__).resolve().parents[1]
+# The workflow's code, by the names it has in a run: `workflow.lib` (the planners) from the root,
+# `lib` (the jobs' package, workflow/scripts/lib/) and `_helpers` as a job imports them from its
+# script's folder.
+for _path in (REPO, REPO / "workflow" / "scripts"):
+    if str(_path) not in sys.path:
+        sys.path.insert(0, str(_path))
 TINY = "config/test/tiny.yaml"
 # The pipeline's own outputs (the report is tested by the report's tests): together they need
 # every variant's map (validation.csv reads only the vehicles the thesis names).

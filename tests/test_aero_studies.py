@@ -2,20 +2,17 @@
 direct solves), the scripts' files (deterministic), the chapter's data and template."""
 
 import copy
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 import yaml
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
-sys.path.insert(0, str(ROOT / "workflow/scripts"))
+from solver import InputError, load_vehicle, solve
+from solver.studies.aero import accel_study, aero_study
+from workflow.lib.plan import build_plan
 
-from solver import InputError, load_vehicle, solve  # noqa: E402
-from solver.studies.aero import accel_study, aero_study  # noqa: E402
-from workflow.lib.plan import build_plan  # noqa: E402
+ROOT = Path(__file__).resolve().parents[1]
 
 CONFIG = yaml.safe_load((ROOT / "config/config.yaml").read_text(encoding="utf-8"))
 AIR = {"CxA": 0.45, "CzA": 0.08, "b_a": 0.5, "h_a": 0.85}
@@ -106,9 +103,8 @@ def test_accel_study_names_the_part_that_changes_most(gk):
 
 
 def test_scripts_write_the_same_bytes_twice_and_the_chapter_renders(tmp_path, gk):
-    import aero_figures
-    import aero_report
-    import aero_studies as script
+    from lib import aero_figures, aero_report
+    from lib import aero_studies as script
 
     q = _plan().quasi_steady
     small_aero = {**{k: v for k, v in q["aero"].items() if k != "vehicle_file"},
@@ -138,7 +134,7 @@ def test_scripts_write_the_same_bytes_twice_and_the_chapter_renders(tmp_path, gk
     assert embedded == ["aero/aero_maps.png", "aero/accel_parts.png"]
     assert data["accel"]["accels"] == [-3.0, 0.0, 1.5]
     assert [r["case"] for r in data["aero"]["rows"]] == ["none", "air"]
-    from report.render import Numbering, environment
+    from lib.report.render import Numbering, environment
     template = environment().from_string(
         '{% import "macros.html.j2" as m with context %}'
         '{% include "chapters/14_aero.html.j2" %}')

@@ -80,9 +80,7 @@ def test_estimated_key_is_a_calibration_target():
 
 
 def test_report_vehicle_table_marks_estimated_values(tmp_path):
-    import sys
-    sys.path.insert(0, str(VEHICLES.parents[1] / "workflow" / "scripts"))
-    from report import inputs
+    from lib.report import inputs
 
     path = tmp_path / "partial.yaml"
     front = ("I_xf", "I_yf", "I_zf", "l_z")      # a whole tensor: mixed ones may be unphysical

@@ -4,20 +4,16 @@ from __future__ import annotations
 
 import re
 import shutil
-import sys
 import time
 from pathlib import Path
 
 import pytest
 import yaml
+from conftest import make_workdir, snakemake
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "workflow" / "scripts"))
-
-from conftest import make_workdir, snakemake  # noqa: E402
-from measurement_plan import plan  # noqa: E402
-
-from solver import InputError, load_vehicle  # noqa: E402
-from solver.studies.measure.synthetic import csv_text, synthetic_points  # noqa: E402
+from solver import InputError, load_vehicle
+from solver.studies.measure.synthetic import csv_text, synthetic_points
+from workflow.lib.measurement_plan import plan
 
 SCHEMA = Path(__file__).resolve().parents[1] / "workflow/schemas/config.schema.yaml"
 DEFAULTS = {k: v["default"] for k, v in
@@ -155,8 +151,8 @@ def test_measurement_jobs_write_overlays_and_a_loadable_calibrated_vehicle(measu
 
 
 def test_no_measurement_files_no_chapter():
-    import measurement_report
-    from report import render as render_report
+    from lib import measurement_report
+    from lib.report import render as render_report
     empty = measurement_report.chapter([], lambda rel: rel)
     assert empty == {"tests": [], "fits": [], "synthetic": False}
     chapter = render_report.environment().get_template("chapters/12_measurement.html.j2")

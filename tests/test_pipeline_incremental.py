@@ -83,7 +83,7 @@ def test_a_grid_change_reruns_every_solve(tiny_copy):
 
 
 def test_editing_table_code_reruns_tables_not_solves(tiny_copy):
-    path = tiny_copy / "workflow/scripts/studylib.py"
+    path = tiny_copy / "workflow/scripts/lib/studylib.py"
     touch_later(path, path.read_text() + "\n")
     jobs = planned(tiny_copy)
     assert solves(jobs) == set()

@@ -1,4 +1,5 @@
-"""Unit tests of workflow/scripts/{maplib,studylib}.py: lines, directions, formatting."""
+"""Unit tests of workflow/scripts/lib/{maplib,studylib}.py: lines, directions, formatting; the
+one form of the workflow's scripts and imports."""
 
 from __future__ import annotations
 
@@ -7,12 +8,9 @@ import sys
 from pathlib import Path
 
 import numpy as np
+from lib import maplib, studylib
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "workflow/scripts"))
-import maplib  # noqa: E402
-import studylib as lib  # noqa: E402
-
-from solver.io import Map  # noqa: E402
+from solver.io import Map
 
 
 def synthetic_map():
@@ -52,19 +50,20 @@ def test_speed_on_line_and_directions():
     assert math.isnan(maplib.speed_on_line(poly, 200))
     two = poly + [[[40, 10], [60, 12]]]
     assert maplib.speed_on_line(two, 50) == 11  # the lowest crossing
-    assert lib.line_direction([30, 40], [31, 41]) == "up"
-    assert lib.line_direction([30, 40], [29, 39]) == "down"
-    assert lib.line_direction([30, 40], [31, 39]) == "mixed"
-    assert lib.line_direction([30, float("nan")], [31, 41]) == "absent"
-    assert lib.direction(0.2) == "up" and lib.direction(-0.2, up_when_positive=False) == "up"
+    assert studylib.line_direction([30, 40], [31, 41]) == "up"
+    assert studylib.line_direction([30, 40], [29, 39]) == "down"
+    assert studylib.line_direction([30, 40], [31, 39]) == "mixed"
+    assert studylib.line_direction([30, float("nan")], [31, 41]) == "absent"
+    assert studylib.direction(0.2) == "up"
+    assert studylib.direction(-0.2, up_when_positive=False) == "up"
 
 
 def test_line_move_falls_back_to_shared_grid_radii():
     base = [[[100, 50], [300, 60]]]
     var = [[[120, 55], [300, 66]]]
-    vs, bs, used, verdict = lib.line_move(base, var, [50, 150], [50, 100, 150, 200, 300])
+    vs, bs, used, verdict = studylib.line_move(base, var, [50, 150], [50, 100, 150, 200, 300])
     assert used == "150" and verdict == "up"
-    vs, bs, used, verdict = lib.line_move(base, var, [50], [50, 100, 150, 200, 300])
+    vs, bs, used, verdict = studylib.line_move(base, var, [50], [50, 100, 150, 200, 300])
     assert used == "150 200 300" and verdict == "up"
 
 
@@ -80,8 +79,7 @@ def test_scripts_run_in_process_from_their_inputs(tmp_path):
     """solve_variant.main then study_tables.main, as the rules call them, without Snakemake."""
     import types
 
-    import solve_variant
-    import study_tables
+    from lib import solve_variant, study_tables
 
     from solver.base.grids import grid_values
     from solver.io import read_json, read_map
@@ -154,3 +152,70 @@ def test_the_workflow_plan_imports_no_heavy_library():
                           text=True, timeout=120)
     assert proc.returncode == 0, proc.stderr
     assert proc.stdout.strip() == "[]"
+
+
+# --------------------------------------------------------------------------- one form
+WORKFLOW = Path(__file__).resolve().parents[1] / "workflow"
+SCRIPTS = WORKFLOW / "scripts"
+
+
+def workflow_sources() -> list[Path]:
+    """Every Python and rule file of workflow/ (and the Snakefile)."""
+    files = [p for p in WORKFLOW.rglob("*") if p.suffix in (".py", ".smk")
+             and "__pycache__" not in p.parts]
+    return sorted(files + [WORKFLOW.parent / "Snakefile"])
+
+
+def test_sys_path_is_named_in_at_most_one_file_of_the_workflow():
+    # jobs find solver/ by the PYTHONPATH of workflow/lib/plan.py (jobs_import_solver_from)
+    named = [str(p.relative_to(WORKFLOW.parent)) for p in workflow_sources()
+             if "sys.path" in p.read_text(encoding="utf-8")]
+    assert len(named) <= 1, named
+
+
+def test_every_script_is_a_wrapper_of_one_form():
+    """A docstring, `from _helpers import run`, `from lib.<module> import main`, one call
+    `run(main, snakemake)`; the module exists and defines main."""
+    import ast
+    import importlib
+
+    wrappers = sorted(p for p in SCRIPTS.glob("*.py") if p.name != "_helpers.py")
+    assert len(wrappers) >= 20
+    for path in wrappers:
+        body = ast.parse(path.read_text(encoding="utf-8")).body
+        assert [type(node).__name__ for node in body] == [
+            "Expr", "ImportFrom", "ImportFrom", "Expr"], path.name
+        doc, helpers, module, call = body
+        assert isinstance(doc.value, ast.Constant) and isinstance(doc.value.value, str)
+        assert doc.value.value.startswith("Snakemake wrapper: "), path.name
+        assert (helpers.module, [a.name for a in helpers.names]) == ("_helpers", ["run"])
+        assert module.module.startswith("lib.") and [a.name for a in module.names] == ["main"]
+        assert ast.unparse(call) == "run(main, snakemake)", path.name
+        assert callable(importlib.import_module(module.module).main), path.name
+
+
+def absolute_imports(path: Path) -> set[str]:
+    """The top-level names a file imports absolutely (rule files: by their import lines)."""
+    import ast
+    import re
+
+    text = path.read_text(encoding="utf-8")
+    if path.suffix != ".py":
+        return set(re.findall(r"^\s*(?:from|import)\s+(\w+)", text, flags=re.MULTILINE))
+    names = set()
+    for node in ast.walk(ast.parse(text)):
+        if isinstance(node, ast.Import):
+            names.update(a.name.split(".")[0] for a in node.names)
+        elif isinstance(node, ast.ImportFrom) and node.level == 0:
+            names.add(node.module.split(".")[0])
+    return names
+
+
+def test_no_workflow_module_imports_a_sibling_by_a_bare_name():
+    # the workflow's own module and package names (a standard-library name is not one)
+    local = ({p.stem for p in WORKFLOW.rglob("*.py")}
+             | {p.parent.name for p in WORKFLOW.rglob("__init__.py")}) - sys.stdlib_module_names
+    allowed = {"_helpers", "lib"}        # what a wrapper imports from its own folder
+    bare = {str(p.relative_to(WORKFLOW.parent)): sorted(absolute_imports(p) & local - allowed)
+            for p in workflow_sources()}
+    assert {k: v for k, v in bare.items() if v} == {}

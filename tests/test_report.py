@@ -10,7 +10,6 @@ import csv
 import html as htmlmod
 import re
 import shutil
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -20,7 +19,6 @@ from test_report_fixtures import CHAPTERS, EVIL_NAME, make_figures, render
 pytest_plugins = ["test_report_fixtures"]  # the shared `synth` fixture
 
 REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO / "workflow" / "scripts"))
 
 def test_every_chapter_in_order(synth):
     heads = re.findall(r'<h2 id="[^"]+" class="chapter[^"]*"><span class="num">[^<]+</span> '
@@ -126,8 +124,8 @@ def test_rendering_twice_is_byte_identical(synth, tmp_path):
 
 def test_invalid_states_are_masked(synth):
     import matplotlib.pyplot as plt
-    from report import data as rd
-    from report import rv_plane
+    from lib.report import data as rd
+    from lib.report import rv_plane
 
     m = rd.load_map(synth["results"], "grand_king")
     garbage = np.where(m["valid"], m["steering_torque"], 1e6)  # where the state is invalid
@@ -142,7 +140,7 @@ def test_invalid_states_are_masked(synth):
 
 
 def test_unknown_reference_is_an_error():
-    from report import render as render_report
+    from lib.report import render as render_report
 
     n = render_report.Numbering(known={"fig-a": "1.1"})
     assert n.ref("fig-a") == "1.1"
@@ -155,7 +153,7 @@ def test_unknown_reference_is_an_error():
 
 
 def test_config_assumptions_keep_their_rationale():
-    from report import inputs as rc
+    from lib.report import inputs as rc
 
     text = ("a:\n  b: 1.5   # why b\n  c: 2\nd: x  # why d\n"
             "pos:   # battery places\n  - {x: 1, y: 2}\n  - {x: 3, z: 4}\n")
@@ -168,7 +166,7 @@ def test_config_assumptions_keep_their_rationale():
 
 def test_templates_autoescape_and_strict():
     import jinja2
-    from report import render as render_report
+    from lib.report import render as render_report
 
     env = render_report.environment()
     assert env.autoescape is True and env.undefined is jinja2.StrictUndefined

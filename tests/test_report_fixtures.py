@@ -154,14 +154,9 @@ def _map(scale: float, bank: float) -> tuple[dict, float]:
 
 
 def _lib():
-    import sys
     import types
 
-    scripts = str(REPO / "workflow" / "scripts")
-    if scripts not in sys.path:
-        sys.path.insert(0, scripts)
-    import maplib
-    import studylib
+    from lib import maplib, studylib
 
     # the pipeline's own map/line/region helpers (maplib) and effect helpers (studylib)
     return types.SimpleNamespace(**{**vars(maplib), **vars(studylib)})
@@ -315,8 +310,8 @@ def _tables(lib, out: Path, manifest, data) -> None:
              relative=abs(v30 - 31.69) / max(v30, 31.69), verdict="ok",
              case="Grand King V at R=30 m, roll=15 deg, rider upright"),
     ]
-    from report import data as rdata
-    from report.validation import COLUMNS
+    from lib.report import data as rdata
+    from lib.report.validation import COLUMNS
 
     rdata.write_records(out / "validation.csv", COLUMNS, rows)
     metrics = []
@@ -338,14 +333,18 @@ def _tables(lib, out: Path, manifest, data) -> None:
 def make_plan(results: Path, config_file: Path, **maps) -> dict:
     """The report plan the report rules would make for these results."""
     _lib()
-    from report import data, plan
+    from lib.report import data
+
+    from workflow.lib import report_plan as plan
 
     return plan.make_plan(data.load_manifest(results), validated_config(config_file, **maps))
 
 
 def make_figures(results: Path, config_file: Path) -> dict:
     """Every figure the report embeds, as the report rules would make them; returns the plan."""
-    from report import plan, studyfigs, variantfigs
+    from lib.report import studyfigs, variantfigs
+
+    from workflow.lib import report_plan as plan
 
     p = make_plan(results, config_file)
     for vid in p["figure_variants"]:
@@ -361,7 +360,7 @@ def make_figures(results: Path, config_file: Path) -> dict:
 
 
 def vehicle_files(vdir: Path, results: Path) -> dict:
-    from report import data
+    from lib.report import data
 
     ids = dict.fromkeys(v["vehicle"] for v in data.load_manifest(results))
     return {v: vdir / f"{v}.yaml" for v in ids if (vdir / f"{v}.yaml").exists()}
@@ -370,7 +369,7 @@ def vehicle_files(vdir: Path, results: Path) -> dict:
 def render(results: Path, config_file: Path, vehicles_dir: Path, out: Path,
            sensitivity_files=()) -> dict:
     _lib()
-    from report import render as rr
+    from lib.report import render as rr
 
     p = make_plan(results, config_file)
     # the tables this synthetic tree holds (the pipeline passes the rule's inputs)

@@ -4,7 +4,6 @@ verdicts, the differences at the same (R_c, V), and the formatting filters."""
 
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -12,7 +11,6 @@ import pytest
 from test_report_fixtures import CONFIG_YAML, validated_config
 
 REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO / "workflow" / "scripts"))
 
 
 def _manifest(geometry: str, equations: str) -> list[dict]:
@@ -39,7 +37,7 @@ def cfg_file(tmp_path):
 @pytest.mark.parametrize("geometry", ["thesis", "exact"])
 @pytest.mark.parametrize("equations", ["printed", "appendix"])
 def test_plan_follows_the_configured_default(cfg_file, geometry, equations):
-    from report import plan
+    from workflow.lib import report_plan as plan
 
     manifest = _manifest(geometry, equations)
     for m in manifest:
@@ -65,7 +63,9 @@ def test_plan_follows_the_configured_default(cfg_file, geometry, equations):
 
 
 def test_chart_speed_axis_comes_from_the_config(cfg_file):
-    from report import plan, rv_plane
+    from lib.report import rv_plane
+
+    from workflow.lib import report_plan as plan
 
     p = plan.make_plan(_manifest("exact", "printed"),
                        validated_config(cfg_file, chart_speed_kmh=[0, 80]))
@@ -81,7 +81,7 @@ def test_chart_speed_axis_comes_from_the_config(cfg_file):
 
 def test_job_plan_holds_only_its_own_variants(cfg_file):
     """A new vehicle must not change the params of another variant's figure job."""
-    from report import plan
+    from workflow.lib import report_plan as plan
 
     cfg = validated_config(cfg_file, geometry="exact")
     a = plan.make_plan(_manifest("exact", "printed"), cfg)
@@ -95,7 +95,7 @@ def test_job_plan_holds_only_its_own_variants(cfg_file):
 
 
 def test_figure_groups_share_exactly_their_inputs(cfg_file):
-    from report import plan
+    from workflow.lib import report_plan as plan
     cfg = validated_config(cfg_file, geometry="exact")
     p = plan.make_plan(_manifest("exact", "printed"), cfg)
     tables = {"metrics": "m.csv", "validation": "v.csv", "camber": "c.csv", "posture": "p.csv"}
@@ -116,7 +116,7 @@ def test_figure_groups_share_exactly_their_inputs(cfg_file):
 def test_a_new_study_variant_changes_only_its_own_study_figures(cfg_file):
     """A figure's params hold its own study's list only, so a figure group (which shares one
     job) reruns only when its own figures would."""
-    from report import plan
+    from workflow.lib import report_plan as plan
     cfg = validated_config(cfg_file, geometry="exact")
     a = plan.make_plan(_manifest("exact", "printed"), cfg)
     b = plan.make_plan(_manifest("exact", "printed") + [
@@ -129,7 +129,7 @@ def test_a_new_study_variant_changes_only_its_own_study_figures(cfg_file):
 
 
 def test_variant_figure_groups_pair_a_vehicle_with_its_empty_variant(cfg_file):
-    from report import plan
+    from workflow.lib import report_plan as plan
     cfg = validated_config(cfg_file, geometry="exact")
     p = plan.make_plan(_manifest("exact", "printed"), cfg)
     groups = plan.variant_figure_groups(p)
@@ -156,7 +156,7 @@ THESIS = {
 
 
 def test_validation_rows_are_structured_with_verdicts():
-    from report.validation import build_rows
+    from lib.report.validation import build_rows
 
     tables = {"comparison": [{"variant": "gk", "vehicle": "gk", "rider": "True",
                               "phi10_deg": "24.5"},
@@ -189,7 +189,7 @@ def test_validation_rows_are_structured_with_verdicts():
 def test_difference_is_taken_at_the_same_radius_and_speed():
     """A variant that is the base shifted in roll (same torque as a function of speed) has no
     difference at the same (R, V), though it differs at the same roll."""
-    from report import data
+    from lib.report import data
 
     rolls, radii = np.arange(0, 30.5, 0.5), np.array([20.0, 50.0])
     phi, R = np.meshgrid(rolls, radii, indexing="ij")
@@ -211,7 +211,7 @@ def test_difference_is_taken_at_the_same_radius_and_speed():
 
 
 def test_filters_format_at_the_last_step():
-    from report import render
+    from lib.report import render
 
     assert render.fmt_number(-0.04) == "0.0" and render.fmt_number(None) == "–"
     assert render.fmt_number(1.234, 2, True) == "+1.23"

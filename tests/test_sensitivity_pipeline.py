@@ -4,21 +4,17 @@ run)."""
 
 import copy
 import re
-import sys
 from pathlib import Path
 
 import pytest
 import yaml
 from conftest import TINY, make_workdir, snakemake
+from lib import sensitivity_chunk, sensitivity_design, sensitivity_estimate
 
 from solver.base.errors import InputError
 from workflow.lib.plan import build_plan
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "workflow/scripts"))
-import sensitivity_chunk  # noqa: E402
-import sensitivity_design  # noqa: E402
-import sensitivity_estimate  # noqa: E402
 
 SMALL = {"enabled": True, "base": "grand_king", "parameters": ["p", "m_r", "C_lambda_scale_r"],
          "outputs": ["phi10", "torque_R30_phi15"], "sample_size": 8, "chunks": 2,
@@ -116,7 +112,7 @@ def test_adding_chunks_changes_no_result(config, tmp_path):
         for i in range(chunks):
             path = tmp_path / f"{chunks}_{i}.csv"
             sensitivity_chunk.main({"design": design}, {"table": path},
-                                   {"design": plan["design"], "chunks": chunks, "index": i})
+                                   {"design": plan["design"], "chunks": chunks, "chunk": i})
             paths.append(path)
         out = {k: tmp_path / f"{chunks}_{k}" for k in ("indices", "convergence", "summary")}
         sensitivity_estimate.main({"chunks": paths}, out, plan)

@@ -1,15 +1,13 @@
 """The sensitivity chapter's data: computed sentences, no chapter for a study not run."""
 
-import sys
 from pathlib import Path
 
 import pytest
+from lib import sensitivity_report as srep
 
 from solver import InputError
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "workflow/scripts"))
-import sensitivity_report as srep  # noqa: E402
 
 
 def row(parameter, s1, st):
@@ -66,14 +64,16 @@ def test_the_chapter_renders_from_the_study_outputs(tmp_path):
     """Run the study's scripts in-process on a small design, render the report around them."""
     import copy
 
-    import placement_figures
-    import placement_sweep
-    import sensitivity_chunk
-    import sensitivity_design
-    import sensitivity_estimate
-    import sensitivity_figures
-    import sensitivity_screening
     import yaml
+    from lib import (
+        placement_figures,
+        placement_sweep,
+        sensitivity_chunk,
+        sensitivity_design,
+        sensitivity_estimate,
+        sensitivity_figures,
+        sensitivity_screening,
+    )
     from test_report_fixtures import make_figures, make_results, render
 
     from workflow.lib.plan import build_plan
@@ -95,7 +95,7 @@ def test_the_chapter_renders_from_the_study_outputs(tmp_path):
         folder.mkdir(parents=True, exist_ok=True)
     sensitivity_design.main({}, {"rows": s / "design.npy"}, sens)
     sensitivity_chunk.main({"design": s / "design.npy"}, {"table": s / "c.csv"},
-                           {**sens, "index": 0})
+                           {**sens, "chunk": 0})
     sensitivity_estimate.main({"chunks": [s / "c.csv"]},
                               {k: s / f"{k}.{'json' if k == 'summary' else 'csv'}"
                                for k in ("indices", "convergence", "summary")}, sens)

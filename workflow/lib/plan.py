@@ -360,10 +360,16 @@ def solver_sources(root: Path) -> list:
 
 
 def jobs_import_solver_from(root: Path) -> None:
-    """Put `root` first on the PYTHONPATH the jobs inherit, so they import its solver/.
+    """Put `root` first on the PYTHONPATH the jobs inherit, so they import its solver/ (and
+    `workflow.lib`, e.g. the report plan).
 
-    That is the copy the rules track as input; a cluster job re-parses the workflow, so it
-    sets the same path again.
+    The one way a job finds `solver`, chosen because that copy is the one the rules track as
+    input: no job code edits sys.path. Snakemake runs a `script:` with its own folder
+    (workflow/scripts: `_helpers` and `lib`) and the main process's path appended after
+    site-packages, so an installed `solver` would come first, and in a container that path is
+    not passed at all; the PYTHONPATH comes before site-packages under every executor, and a
+    cluster job re-parses the workflow, so it sets the same path again. While parsing,
+    Snakemake itself puts the Snakefile's folder first (workflow/rules/common.smk).
     """
     rest = [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]
     os.environ["PYTHONPATH"] = os.pathsep.join([str(root), *rest])

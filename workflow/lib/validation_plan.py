@@ -1,4 +1,4 @@
-"""What validation.csv reads (workflow/scripts/report/validation.py), from the plan and the
+"""What validation.csv reads (workflow/scripts/lib/report/validation.py), from the plan and the
 thesis's published figures: only what the thesis names, so that a vehicle it does not name adds
 no input to the validation job.
 """

@@ -22,7 +22,7 @@ rule aero_study:
     input:
         vehicle=AERO.get("vehicle_file", []),
         solver=SOLVER_SOURCES,
-        code="workflow/scripts/aero_studies.py",
+        code=f"{JOB_CODE}/aero_studies.py",
     output:
         table="results/aero/aero.csv",
         summary="results/aero/aero.json",
@@ -45,7 +45,7 @@ rule accel_study:
     input:
         vehicle=ACCEL.get("vehicle_file", []),
         solver=SOLVER_SOURCES,
-        code="workflow/scripts/aero_studies.py",
+        code=f"{JOB_CODE}/aero_studies.py",
     output:
         table="results/aero/accel.csv",
         summary="results/aero/accel.json",
@@ -68,7 +68,7 @@ rule aero_maps_figure:
     input:
         table="results/aero/aero.csv",
         summary="results/aero/aero.json",
-        code="workflow/scripts/aero_figures.py",
+        code=f"{JOB_CODE}/aero_figures.py",
     output:
         figure="results/figures/aero/aero_maps.png",
     params:
@@ -89,7 +89,7 @@ rule accel_parts_figure:
     input:
         table="results/aero/accel.csv",
         summary="results/aero/accel.json",
-        code="workflow/scripts/aero_figures.py",
+        code=f"{JOB_CODE}/aero_figures.py",
     output:
         figure="results/figures/aero/accel_parts.png",
     params:

@@ -2,20 +2,21 @@
 #
 # The plan is built when Snakemake parses the workflow, so bad input stops the run before any
 # job starts, with one line naming the file, the key, the value and what was expected.
+#
+# Every planner is in workflow/lib/ and imported as `workflow.lib.<module>`: Snakemake puts the
+# Snakefile's folder first on the import path while it parses, so the solver/ next to this
+# Snakefile (the one tracked below) is the one imported. The jobs' code is workflow/scripts/lib/.
 
-import sys
 from pathlib import Path
 
-ROOT = Path(workflow.basedir)
-if str(ROOT) not in sys.path:
-    sys.path.insert(0, str(ROOT))  # the solver/ next to this Snakefile is the one tracked below
+from solver.studies.calibration import CALIBRATION_VEHICLE_IDS
+from solver.base.errors import InputError
+from workflow.lib import plan as _plan
+from workflow.lib import validation_plan as _validation
+from workflow.lib.config import config_file_of, follow_the_main_process_config
+from workflow.lib.main_process import cancel_pending_timers
 
-from solver.studies.calibration import CALIBRATION_VEHICLE_IDS  # noqa: E402 (needs the path above)
-from solver.base.errors import InputError  # noqa: E402
-from workflow.lib import plan as _plan  # noqa: E402
-from workflow.lib import validation_plan as _validation  # noqa: E402
-from workflow.lib.config import config_file_of, follow_the_main_process_config  # noqa: E402
-from workflow.lib.main_process import cancel_pending_timers  # noqa: E402
+ROOT = Path(workflow.basedir)
 
 follow_the_main_process_config(workflow, config)  # cluster jobs: see workflow/lib/config.py
 
@@ -44,8 +45,9 @@ STUDY_TABLES = PLAN.study_tables()
 REPRODUCTION = PLAN.reproduction
 REPRODUCTION_ACTIVE = PLAN.reproduction_active
 SOLVER_SOURCES = _plan.solver_sources(ROOT)
-MAPLIB = "workflow/scripts/maplib.py"  # used by the solve job
-LIB = [MAPLIB, "workflow/scripts/studylib.py"]  # used by the table jobs
+JOB_CODE = "workflow/scripts/lib"  # the jobs' modules: a job lists those it runs as input
+MAPLIB = f"{JOB_CODE}/maplib.py"  # used by the solve job
+LIB = [MAPLIB, f"{JOB_CODE}/studylib.py"]  # used by the table jobs
 ENV = "../envs/cornering.yaml"  # relative to workflow/rules/
 
 

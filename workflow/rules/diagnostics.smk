@@ -5,6 +5,7 @@ rule reproduction_table:
     input:
         vehicles=sorted({rec["vehicle_file"] for rec in REPRODUCTION.values()}),
         solver=SOLVER_SOURCES,
+        code=f"{JOB_CODE}/reproduction_table.py",
     output:
         table="results/tables/reproduction.csv",
         meta="results/tables/reproduction.meta.json",
@@ -29,7 +30,7 @@ rule limits_table:
     input:
         vehicle=PLAN.limits_vehicle,
         solver=SOLVER_SOURCES,
-        lib=MAPLIB,
+        lib=[MAPLIB, f"{JOB_CODE}/limits_table.py"],
     output:
         table="results/tables/limits.csv",
     params:
@@ -61,6 +62,7 @@ rule calibration_table:
     input:
         vehicles=sorted(CALIBRATION_FILES.values()),
         solver=SOLVER_SOURCES,
+        code=f"{JOB_CODE}/calibration_table.py",
     output:
         calibration="results/tables/calibration.csv",
     params:
@@ -83,6 +85,7 @@ rule q_placement_table:
     input:
         vehicles=sorted(VEHICLE_FILES.values()),
         solver=SOLVER_SOURCES,
+        code=f"{JOB_CODE}/q_placement_table.py",
     output:
         q_placement="results/tables/q_placement.csv",
     params:

@@ -9,7 +9,7 @@ rule solve_variant:
     input:
         vehicle=lambda w: solve_job(w)["vehicle_file"],
         solver=SOLVER_SOURCES,
-        lib=MAPLIB,
+        lib=[MAPLIB, f"{JOB_CODE}/solve_variant.py"],
     output:
         map="results/maps/{variant}.csv",
         lines="results/lines/{variant}.json",

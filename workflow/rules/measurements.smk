@@ -1,15 +1,12 @@
 # Model against measurement (issue 13): overlay every test file of config/measurements/ and
 # calibrate each vehicle that has tests. No measurement files, no jobs (the default config
 # ships none). Every file is checked here, at parse time: a bad one stops the run before any
-# job with one line (workflow/scripts/measurement_plan.py, solver/studies/measure/files.py).
+# job with one line (workflow/lib/measurement_plan.py, solver/studies/measure/files.py).
 
 import sys as _msys
 
-if str(ROOT / "workflow" / "scripts") not in _msys.path:
-    _msys.path.insert(0, str(ROOT / "workflow" / "scripts"))
-import measurement_plan as _mp  # noqa: E402
-
-from solver.base.errors import InputError as _InputError  # noqa: E402
+from solver.base.errors import InputError as _InputError
+from workflow.lib import measurement_plan as _mp
 
 MEASUREMENTS_DIR = config["measurements_dir"]
 CALIBRATION = config["calibration"]
@@ -20,10 +17,15 @@ except _InputError as _exc:
 for _warning in MEASUREMENTS["warnings"]:
     print(f"Warning: {_warning}", file=_msys.stderr)
 MEASURE_CODE = [
-    "workflow/scripts/measurement_overlay.py",
-    "workflow/scripts/measurement_calibrate.py",
+    f"{JOB_CODE}/measurement_overlay.py",
+    f"{JOB_CODE}/measurement_calibrate.py",
 ]
-FIGURE_CODE_MEASURE = ["matplotlibrc", "solver/io/__init__.py", "workflow/scripts/measurement_figures.py"]
+FIGURE_CODE_MEASURE = [
+    "matplotlibrc",
+    "solver/io/__init__.py",
+    f"{JOB_CODE}/__init__.py",  # the root, where matplotlibrc is read
+    f"{JOB_CODE}/measurement_figures.py",
+]
 MEASURE_OPTIONS = {"geometry": GEOMETRY, "equations": EQUATIONS}
 MEASUREMENT_OUTPUTS = {
     "overlays": [f"results/measurements/{t['vehicle']}/{t['test']}.csv"
@@ -37,10 +39,10 @@ MEASUREMENT_OUTPUTS = {
     "figures": [f"results/figures/measurements/{t['vehicle']}/{t['test']}.png"
                 for t in MEASUREMENTS["tests"]],
 }
-# what the report chapter reads (workflow/scripts/measurement_report.py)
+# what the report chapter reads (workflow/scripts/lib/measurement_report.py)
 MEASUREMENT_REPORT_INPUTS = (MEASUREMENT_OUTPUTS["stats"] + MEASUREMENT_OUTPUTS["fits"]
                              + MEASUREMENT_OUTPUTS["figures"]
-                             + ["workflow/scripts/measurement_report.py"])
+                             + [f"{JOB_CODE}/measurement_report.py"])
 MEASUREMENT_TARGETS = [f for files in MEASUREMENT_OUTPUTS.values() for f in files]
 
 

@@ -1,22 +1,22 @@
 # The report: metrics, figures (also marked for `snakemake --report`) and reports/report.html.
 #
-# The report plan (workflow/scripts/report/plan.py) is made once, here, from the validated
+# The report plan (workflow/lib/report_plan.py) is made once, here, from the validated
 # config and the manifest; every report job gets the slice of it it needs as a parameter, so
 # a new vehicle file adds its figures and sections without any change here or in the
 # templates, and reruns only the jobs it touches.
 
 import re
-import sys as _sys
 
-_SCRIPTS = str(ROOT / "workflow" / "scripts")
-if _SCRIPTS not in _sys.path:
-    _sys.path.insert(0, _SCRIPTS)
-from report import inputs as _ri  # noqa: E402
-from report import plan as _rp  # noqa: E402
+from workflow.lib import report_plan as _rp
+from workflow.scripts.lib.report import inputs as _ri  # code_files: what the digest covers
 
 REPORT_PLAN = _rp.make_plan(MANIFEST, PLAN.config)
 REPORT_CONFIG = os.path.relpath(CONFIG_FILE) if os.path.isabs(CONFIG_FILE) else CONFIG_FILE
-REPORT_PACKAGE = sorted(str(p.relative_to(ROOT)) for p in (ROOT / "workflow/scripts/report").glob("*.py"))
+# the report package, the plan it reads, the package's root module and the jobs' runner
+REPORT_PACKAGE = sorted(
+    [str(p.relative_to(ROOT)) for p in (ROOT / JOB_CODE / "report").glob("*.py")]
+    + [f"{JOB_CODE}/__init__.py", "workflow/lib/report_plan.py", "workflow/scripts/_helpers.py"]
+)
 FIGURE_CODE = ["matplotlibrc", "solver/io/__init__.py"] + REPORT_PACKAGE  # io: the PNG writer
 # Everything the report's code digest covers is an input, so the digest is never stale.
 REPORT_CODE = sorted(str(p.relative_to(ROOT)) for p in _ri.code_files(ROOT))
@@ -48,7 +48,7 @@ VARIANT_FIGURE_GROUPS = _rp.variant_figure_groups(REPORT_PLAN)
 
 
 rule metrics_table:
-    # One job for every variant: they are solved as one batch (report/metrics_table.py).
+    # One job for every variant: they are solved as one batch (lib/report/metrics_table.py).
     input:
         vehicles=METRIC_VEHICLE_FILES,
         solver=SOLVER_SOURCES,
@@ -70,7 +70,7 @@ rule metrics_table:
         "../scripts/metrics_table.py"
 
 
-# One rule per group of variants with figures (report/plan.variant_figure_groups): a vehicle
+# One rule per group of variants with figures (report_plan.variant_figure_groups): a vehicle
 # with and without its rider in one job, as both rerun whenever the vehicle file changes.
 _rule_names = set()
 for _ids in VARIANT_FIGURE_GROUPS:
@@ -123,7 +123,7 @@ for _ids in VARIANT_FIGURE_GROUPS:
 
 
 # One rule per group of study figures that read the same maps and tables
-# (report/plan.figure_groups): the group's figures always rerun together, so one process draws
+# (report_plan.figure_groups): the group's figures always rerun together, so one process draws
 # them and pays matplotlib's import once.
 for _keys in STUDY_FIGURE_GROUPS:
     _tables = _rp.figure_tables(REPORT_PLAN, _keys[0], REPORT_TABLES)
@@ -167,7 +167,7 @@ rule report:
         tables=list(REPORT_TABLES.values()) + REPORT_EXTRA,
         regions=variant_outputs(VARIANTS, ["regions"]),
         lines=variant_outputs(VARIANTS, ["lines"]),
-        # the torque breakdown's table is read from this variant's map (report/context.py)
+        # the torque breakdown's table is read from this variant's map (lib/report/context.py)
         torque_map=variant_outputs(
             [REPORT_PLAN["torque_variant"]] if REPORT_PLAN["torque_variant"] else [], ["map"]
         ),
@@ -177,8 +177,8 @@ rule report:
         vehicles=list(VEHICLE_FILES.values()),
         code=REPORT_CODE,
         measurements=MEASUREMENT_REPORT_INPUTS,
-        sensitivity=SENSITIVITY_TARGETS + ["workflow/scripts/sensitivity_report.py"],
-        aero=AERO_TARGETS + ["workflow/scripts/aero_report.py"],
+        sensitivity=SENSITIVITY_TARGETS + [f"{JOB_CODE}/sensitivity_report.py"],
+        aero=AERO_TARGETS + [f"{JOB_CODE}/aero_report.py"],
     output:
         html=report(
             "reports/report.html",

@@ -50,7 +50,7 @@ SENS_DESIGN_KEYS = ("bounds", "sample_size", "seed")
 rule sensitivity_design:
     input:
         solver=SOLVER_SOURCES,
-        code="workflow/scripts/sensitivity_design.py",
+        code=f"{JOB_CODE}/sensitivity_design.py",
     output:
         rows="results/sensitivity/design.npy",
     params:
@@ -73,12 +73,13 @@ rule sensitivity_chunk:
         design="results/sensitivity/design.npy",
         vehicle=SENSITIVITY.get("design", {}).get("vehicle_file", []),
         solver=SOLVER_SOURCES,
-        code="workflow/scripts/sensitivity_chunk.py",
+        code=f"{JOB_CODE}/sensitivity_chunk.py",
     output:
         table="results/sensitivity/chunks/{chunk}-of-{chunks}.csv",
     params:
         design=SENSITIVITY.get("design"),
         chunks=SENS_CHUNKS,
+        chunk="{chunk}",
     wildcard_constraints:
         chunk=r"\d+",
         chunks=r"\d+",
@@ -100,7 +101,7 @@ rule sensitivity_estimate:
         chunks=[
             f"results/sensitivity/chunks/{i}-of-{SENS_CHUNKS}.csv" for i in range(SENS_CHUNKS)
         ],
-        code="workflow/scripts/sensitivity_estimate.py",
+        code=f"{JOB_CODE}/sensitivity_estimate.py",
     output:
         indices="results/sensitivity/indices.csv",
         convergence="results/sensitivity/convergence.csv",
@@ -125,7 +126,7 @@ rule sensitivity_morris:
     input:
         vehicle=SENSITIVITY.get("design", {}).get("vehicle_file", []),
         solver=SOLVER_SOURCES,
-        code="workflow/scripts/sensitivity_screening.py",
+        code=f"{JOB_CODE}/sensitivity_screening.py",
     output:
         table="results/sensitivity/morris.csv",
     params:
@@ -148,7 +149,7 @@ rule sensitivity_tornado:
     input:
         vehicle=SENSITIVITY.get("design", {}).get("vehicle_file", []),
         solver=SOLVER_SOURCES,
-        code="workflow/scripts/sensitivity_screening.py",
+        code=f"{JOB_CODE}/sensitivity_screening.py",
     output:
         table="results/sensitivity/tornado.csv",
     params:
@@ -173,7 +174,12 @@ rule sensitivity_figures:
         convergence="results/sensitivity/convergence.csv",
         summary="results/sensitivity/summary.json",
         tornado="results/sensitivity/tornado.csv",
-        code=["matplotlibrc", "solver/io/__init__.py", "workflow/scripts/sensitivity_figures.py"],
+        code=[
+            "matplotlibrc",
+            "solver/io/__init__.py",
+            f"{JOB_CODE}/__init__.py",
+            f"{JOB_CODE}/sensitivity_figures.py",
+        ],
     output:
         indices="results/figures/sensitivity/indices.png",
         convergence="results/figures/sensitivity/convergence.png",
@@ -194,7 +200,7 @@ rule placement_sweep:
     input:
         vehicle=PLACEMENT.get("vehicle_file", []),
         solver=SOLVER_SOURCES,
-        code="workflow/scripts/placement_sweep.py",
+        code=f"{JOB_CODE}/placement_sweep.py",
     output:
         grid="results/placement/{pvariant}.csv",
         summary="results/placement/{pvariant}.json",
@@ -229,7 +235,8 @@ rule placement_figures:
         code=[
             "matplotlibrc",
             "solver/io/__init__.py",
-            "workflow/scripts/placement_figures.py",
+            f"{JOB_CODE}/__init__.py",
+            f"{JOB_CODE}/placement_figures.py",
         ],
     output:
         figures=[

@@ -2,6 +2,8 @@
 
 
 rule manifest:
+    input:
+        code=f"{JOB_CODE}/write_manifest.py",
     output:
         "results/manifest.json",
     params:
@@ -19,7 +21,7 @@ rule comparison_table:
     input:
         maps=study_inputs("comparison", "map"),
         lines=study_inputs("comparison", "lines"),
-        lib=LIB,
+        lib=LIB + [f"{JOB_CODE}/study_tables.py"],
     output:
         table="results/tables/comparison.csv",
     params:
@@ -44,7 +46,7 @@ rule effect_table:
     input:
         maps=lambda w: study_inputs(w.study, "map"),
         lines=lambda w: study_inputs(w.study, "lines"),
-        lib=LIB,
+        lib=LIB + [f"{JOB_CODE}/study_tables.py"],
     output:
         table="results/tables/{study}.csv",
     params:
@@ -72,7 +74,7 @@ rule posture_table:
         lines=study_inputs("posture", "lines"),
         vehicle=lambda w: VEHICLE_FILES[config["posture"]["base"]],
         solver=SOLVER_SOURCES,
-        lib=LIB,
+        lib=LIB + [f"{JOB_CODE}/study_tables.py"],
     output:
         table="results/tables/posture.csv",
     params:
@@ -102,7 +104,7 @@ rule validation_table:
         comparison_maps=variant_outputs([r["id"] for r in VALIDATION["comparison"]], ["map"]),
         comparison_lines=variant_outputs([r["id"] for r in VALIDATION["comparison"]], ["lines"]),
         thesis=_validation.THESIS_VALUES,
-        lib=LIB + ["workflow/scripts/study_tables.py"],
+        lib=LIB + [f"{JOB_CODE}/study_tables.py", f"{JOB_CODE}/report/validation.py"],
     output:
         table="results/tables/validation.csv",
     params:

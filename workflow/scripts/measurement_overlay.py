@@ -1,31 +1,5 @@
-"""Overlay one test: the model at the measured inputs; predicted outputs, residuals, RMS, bias."""
+"""Snakemake wrapper: one test's overlay table and its stats (lib.measurement_overlay)."""
+from _helpers import run
+from lib.measurement_overlay import main
 
-import os
-import sys
-
-sys.path.insert(0, os.getcwd())   # the workflow's solver/ (the copy the rules track)
-
-from solver import io, load_vehicle  # noqa: E402
-from solver.studies.measure import read_measurement  # noqa: E402
-from solver.studies.measure.overlay import overlay_table, residual_stats  # noqa: E402
-
-
-def main(inputs, outputs, params):
-    """inputs: csv, vehicle; outputs: table, stats; params: vehicle_id, geometry, equations."""
-    vehicle = load_vehicle(inputs["vehicle"])
-    m = read_measurement(inputs["csv"], params["vehicle_id"])
-    options = {"geometry": params["geometry"], "equations": params["equations"]}
-    table = overlay_table(vehicle, m, **options)
-    io.write_columns(outputs["table"], table)
-    io.write_json(outputs["stats"], {
-        "vehicle": m.vehicle_id, "vehicle_name": vehicle.name, "test": m.test, "file": m.path,
-        "synthetic": m.synthetic,
-        "vehicle_file": inputs["vehicle"], "inputs": list(m.inputs), "outputs": list(m.outputs),
-        "n_points": m.n_points, "warnings": list(m.warnings), **options,
-        "estimated": [r["key"] for r in vehicle.estimated],
-        "stats": residual_stats(table, m.outputs)}, indent=1)
-
-
-if "snakemake" in globals():
-    sm = snakemake  # noqa: F821 (injected by Snakemake)
-    main(dict(sm.input), dict(sm.output), dict(sm.params))
+run(main, snakemake)  # noqa: F821

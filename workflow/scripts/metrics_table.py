@@ -1,4 +1,5 @@
-"""Snakemake wrapper: results/tables/metrics.csv (report.metrics_table)."""
-from report import jobs, metrics_table
+"""Snakemake wrapper: results/tables/metrics.csv (lib.report.metrics_table)."""
+from _helpers import run
+from lib.report.metrics_table import main
 
-jobs.run(metrics_table.main, snakemake)  # noqa: F821
+run(main, snakemake)  # noqa: F821

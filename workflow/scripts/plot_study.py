@@ -1,4 +1,5 @@
-"""Snakemake wrapper: the study figures of one group (report.studyfigs)."""
-from report import jobs, studyfigs
+"""Snakemake wrapper: the study figures of one group (lib.report.studyfigs)."""
+from _helpers import run
+from lib.report.studyfigs import main
 
-jobs.run(studyfigs.main, snakemake)  # noqa: F821
+run(main, snakemake)  # noqa: F821

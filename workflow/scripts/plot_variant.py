@@ -1,5 +1,5 @@
-"""Snakemake wrapper: the contour maps and characteristic charts of a group of variants
-(report.variantfigs)."""
-from report import jobs, variantfigs
+"""Snakemake wrapper: the maps and charts of a group of variants (lib.report.variantfigs)."""
+from _helpers import run
+from lib.report.variantfigs import main
 
-jobs.run(variantfigs.main, snakemake)  # noqa: F821
+run(main, snakemake)  # noqa: F821

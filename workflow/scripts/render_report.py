@@ -1,4 +1,5 @@
-"""Snakemake wrapper: reports/report.html (report.render)."""
-from report import jobs, render
+"""Snakemake wrapper: reports/report.html (lib.report.render)."""
+from _helpers import run
+from lib.report.render import main
 
-jobs.run(render.main, snakemake)  # noqa: F821
+run(main, snakemake)  # noqa: F821

@@ -1,39 +1,5 @@
-"""One chunk of the Saltelli design: rows [start, stop) of [A; B; AB] (the design job's file)
-solved in one batch.
+"""Snakemake wrapper: one chunk of the Sobol' design's outputs (lib.sensitivity_chunk)."""
+from _helpers import run
+from lib.sensitivity_chunk import main
 
-Every row is a vehicle solved on its own (the batched solver's rows do not depend on their
-batch), so how the rows are chunked changes no value. Values are written with 17 significant
-digits: the gather job reads back exactly what was computed.
-"""
-
-import os
-import sys
-from pathlib import Path
-
-import numpy as np
-
-ROOT = Path(os.getcwd()) if "snakemake" in globals() else Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT))
-
-from solver.io import write_columns  # noqa: E402
-from solver.studies import sensitivity as sa  # noqa: E402
-from solver.vehicle import load_vehicle  # noqa: E402
-
-
-def evaluate(params, rows):
-    base = load_vehicle(params["vehicle_file"])
-    out = sa.vehicle_outputs(base, params["names"], rows, outputs=params["outputs"],
-                             phi10_resolution_deg=params["phi10_resolution_deg"])
-    return out
-
-
-def main(inputs, outputs, params):
-    rows = np.load(inputs["design"], allow_pickle=False)
-    start, stop = sa.chunk_slice(len(rows), params["chunks"], int(params["index"]))
-    out = evaluate(params["design"], rows[start:stop])
-    write_columns(outputs["table"], {"row": np.arange(start, stop), **out}, digits=17)
-
-
-if "snakemake" in globals():
-    sm = snakemake  # noqa: F821 (injected by Snakemake)
-    main(dict(sm.input), dict(sm.output), {**dict(sm.params), "index": sm.wildcards.chunk})
+run(main, snakemake)  # noqa: F821

@@ -1,36 +1,5 @@
-"""The Saltelli design of the Sobol' study, made once: rows [A; B; AB] in physical units.
+"""Snakemake wrapper: results/sensitivity/design.npy (lib.sensitivity_design)."""
+from _helpers import run
+from lib.sensitivity_design import main
 
-Every chunk job reads its rows from this file instead of drawing the design itself: the design
-needs scipy.stats.qmc, and importing scipy.stats costs about 0.8 s of CPU a process. The rows
-are saved as .npy, the float64 bits exactly (no decimal round trip).
-"""
-
-import io
-import os
-import sys
-from pathlib import Path
-
-import numpy as np
-
-ROOT = Path(os.getcwd()) if "snakemake" in globals() else Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT))
-
-from solver.io import write_bytes  # noqa: E402
-from solver.studies import sensitivity as sa  # noqa: E402
-
-
-def design_rows(design):
-    """The stacked design rows of the study (deterministic in bounds, size and seed)."""
-    return sa.design_rows(*sa.sobol_design(design["bounds"], design["sample_size"],
-                                           design["seed"]))
-
-
-def main(inputs, outputs, params):
-    buf = io.BytesIO()
-    np.save(buf, design_rows(params["design"]), allow_pickle=False)
-    write_bytes(outputs["rows"], buf.getvalue())
-
-
-if "snakemake" in globals():
-    sm = snakemake  # noqa: F821 (injected by Snakemake)
-    main(dict(sm.input), dict(sm.output), dict(sm.params))
+run(main, snakemake)  # noqa: F821

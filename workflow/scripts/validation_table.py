@@ -1,4 +1,5 @@
-"""Snakemake wrapper: results/tables/validation.csv (report.validation)."""
-from report import jobs, validation
+"""Snakemake wrapper: results/tables/validation.csv (lib.report.validation)."""
+from _helpers import run
+from lib.report.validation import main
 
-jobs.run(validation.main, snakemake)  # noqa: F821
+run(main, snakemake)  # noqa: F821

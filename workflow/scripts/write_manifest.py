@@ -1,16 +1,5 @@
-"""results/manifest.json: every variant (docs/CONTRACT.md), in config order."""
+"""Snakemake wrapper: results/manifest.json (lib.write_manifest)."""
+from _helpers import run
+from lib.write_manifest import main
 
-import maplib as lib
-
-from solver.io import write_json
-
-
-def main(inputs, outputs, params):
-    """params.manifest: the plan's variant records."""
-    write_json(outputs[0], params.manifest, indent=1)
-    return f"{len(params.manifest)} variants"
-
-
-if __name__ == "__main__":
-    sm = snakemake  # noqa: F821 (injected by Snakemake)
-    lib.note(sm, main(sm.input, sm.output, sm.params))
+run(main, snakemake)  # noqa: F821

@@ -12,11 +12,12 @@ from pathlib import Path
 import yaml
 
 from solver.io import read_json, read_table
+from workflow.lib.report_plan import variant_figures
 
+from ..studylib import EFFECT_RULE
 from . import data as rd
 from . import inputs as ri
 from .metrics_table import metric_table_index
-from .plan import variant_figures
 from .validation import TOLERANCE
 
 # The thesis's verdict per region and line (Table 4-4, last column; 5-9 for I', I'').
@@ -387,12 +388,7 @@ class Context:
         chunks = [ri.vehicle_tables(files[i:i + VEHICLE_COLUMNS])
                   for i in range(0, len(files), VEHICLE_COLUMNS)]
         used = sorted({(v["geometry"], v["equations"]) for v in self.manifest})
-        try:
-            import studylib
-            rule = studylib.EFFECT_RULE
-        except ImportError:  # pragma: no cover - studylib sits beside the report package
-            rule = "see the effect tables' captions"
-        return {"vt": vt, "vt_chunks": chunks, "options_used": used, "effect_rule": rule,
+        return {"vt": vt, "vt_chunks": chunks, "options_used": used, "effect_rule": EFFECT_RULE,
                 "default": self.plan["default"],
                 "metrics": [{"quantity": q, "symbol": s, "unit": u, "text": t}
                             for q, (s, u, t) in DEFINITIONS.items()],

@@ -45,7 +45,7 @@ TYRE_ROWS = [("d1", "d_1", "–"), ("d2", "d_2", "–"), ("d4", "d_4", "–"), (
              ("f_w", "f_w (rolling resistance)", "–"), ("C_lambda_scale", "C_λ scale", "–")]
 PACKAGES = ["numpy", "scipy", "pandas", "matplotlib", "contourpy", "pillow", "jinja2",
             "markupsafe", "pyyaml", "jsonschema", "snakemake"]
-CODE = ["solver/**/*.py", "solver/**/*.yaml", "workflow/**/*.smk", "workflow/scripts/**/*.py",
+CODE = ["solver/**/*.py", "solver/**/*.yaml", "workflow/**/*.smk", "workflow/**/*.py",
         "workflow/resources/*", "Snakefile", "matplotlibrc", "reports/templates/**/*",
         "reports/validation_notes.yaml"]
 

@@ -1,6 +1,8 @@
 """The report: one path from results/ to reports/report.html.
 
-plan      which variant plays which part, made once from the validated config and the manifest
+The plan (which variant plays which part, made once from the validated config and the
+manifest when Snakemake parses the workflow) is workflow/lib/report_plan.py.
+
 data      reading results/ (maps, lines, tables) into structured values
 inputs    what the report says about its inputs (vehicle tables, config assumptions, digests)
 style     the one figure style and deterministic PNG writer; drawing in rv_plane (maps,

@@ -15,10 +15,10 @@ from markupsafe import Markup, escape
 
 from solver.io import write_text
 
+from .. import ROOT
 from . import context as rctx
 from .findings import findings
 
-ROOT = Path(__file__).resolve().parents[3]
 TEMPLATES = ROOT / "reports" / "templates"
 NOTES = ROOT / "reports" / "validation_notes.yaml"
 DEFAULT_COMMAND = "snakemake --cores 2"
@@ -141,16 +141,16 @@ def environment() -> jinja2.Environment:
 
 
 def _measurement(files: list, embed, labels: dict) -> dict:
-    """The chapter 'Model against measurement' (workflow/scripts/measurement_report.py)."""
-    import measurement_report
+    """The chapter 'Model against measurement' (lib/measurement_report.py)."""
+    from .. import measurement_report
 
     return measurement_report.chapter(files, embed, labels)
 
 
 def _sensitivity(results: Path, embed, files) -> dict:
-    """The chapter on sensitivity and battery placement (workflow/scripts/sensitivity_report.py),
-    of the studies the plan runs: those whose outputs the report rule lists as inputs."""
-    import sensitivity_report
+    """The chapter on sensitivity and battery placement (lib/sensitivity_report.py), of the
+    studies the plan runs: those whose outputs the report rule lists as inputs."""
+    from .. import sensitivity_report
 
     files = [Path(f).as_posix() for f in files]
     return sensitivity_report.chapter(
@@ -159,10 +159,9 @@ def _sensitivity(results: Path, embed, files) -> dict:
 
 
 def _aero(results: Path, embed, files) -> dict:
-    """The chapter on air and longitudinal acceleration (workflow/scripts/aero_report.py), for
-    the studies whose outputs the rule lists (a stale result of a study switched off is not
-    reported)."""
-    import aero_report
+    """The chapter on air and longitudinal acceleration (lib/aero_report.py), for the studies
+    whose outputs the rule lists (a stale result of a study switched off is not reported)."""
+    from .. import aero_report
 
     files = [Path(f).as_posix() for f in files]
     return aero_report.chapter(results, embed,

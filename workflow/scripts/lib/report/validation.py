@@ -131,8 +131,7 @@ def comparison_rows(comparison: dict, maps, lines) -> list[dict]:
     comparison.csv, at full precision."""
     from types import SimpleNamespace
 
-    import study_tables
-    import studylib
+    from .. import study_tables, studylib
 
     ids = [r["id"] for r in comparison["rows"]]
     cols, rows, _ = study_tables.comparison(

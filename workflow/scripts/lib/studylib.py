@@ -10,9 +10,10 @@ import math
 from pathlib import Path
 
 import numpy as np
-from maplib import inverse_ratio, speed_on_line
 
 from solver.io import Map, read_json, read_map, write_json
+
+from .maplib import inverse_ratio, speed_on_line
 
 # --------------------------------------------------------------------------- effects
 EFFECT_RULE = (

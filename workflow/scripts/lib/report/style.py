@@ -5,13 +5,12 @@ is set before any figure is made; figures are written by solver.io.write_png."""
 from __future__ import annotations
 
 import os
-from pathlib import Path
 
 import matplotlib
 
-matplotlib.use("Agg")
+from .. import ROOT
 
-ROOT = Path(__file__).resolve().parents[3]
+matplotlib.use("Agg")
 matplotlib.rc_file(ROOT / "matplotlibrc")
 os.environ.setdefault("SOURCE_DATE_EPOCH", "0")
 

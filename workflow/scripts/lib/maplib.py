@@ -7,7 +7,6 @@ of Snakemake so it can be imported and tested on its own.
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
 import numpy as np
 
@@ -208,11 +207,3 @@ def region_rows(m: Map, lines):
             "inf" if name == "delta0" else ("= 1" if name == "xi1" else ratio_class(ratio)),
         ])
     return rows
-
-
-def note(sm, text):
-    """One line in the job's log file."""
-    if sm.log:
-        Path(sm.log[0]).parent.mkdir(parents=True, exist_ok=True)
-        with open(sm.log[0], "a", encoding="utf-8") as fh:
-            fh.write(text.rstrip() + "\n")

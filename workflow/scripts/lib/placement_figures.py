@@ -1,0 +1,68 @@
+"""Contour maps of one variant's battery-pack sweep, the thesis's three positions and the optimum
+marked; and the table of those positions for every variant. Deterministic PNGs."""
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from . import ROOT  # noqa: E402
+
+if (ROOT / "matplotlibrc").exists():
+    matplotlib.rc_file(ROOT / "matplotlibrc")
+
+from solver.io import read_columns, read_json, write_png, write_rows  # noqa: E402
+
+PANELS = (("phi10", "φ10 (deg)"), ("torque_R30_phi15", "τ at R 30 m, φ 15° (N m)"),
+          ("ratio_R30_phi15", "ξ at R 30 m, φ 15°"), ("front_share", "static front-load share"))
+MARKERS = {"engine_bay": "s", "footboard": "^", "trunk": "o"}
+TABLE = ("variant", "position", "x_m", "z_m", "y_m", "phi10", "torque_R30_phi15", "ratio_R30_phi15",
+         "torque_R100_V80", "ratio_R100_V80", "front_share")
+
+
+def contour_figure(grid, summary):
+    xs, zs = np.unique(grid["x_m"]), np.unique(grid["z_m"])
+    fig, axes = plt.subplots(2, 2, figsize=(8.0, 6.4), layout="constrained")
+    for ax, (key, title) in zip(axes.ravel(), PANELS, strict=True):
+        Z = grid[key].reshape(xs.size, zs.size).T
+        if np.isfinite(Z).any():
+            cs = ax.contourf(xs, zs, np.ma.masked_invalid(Z), levels=12, cmap="viridis")
+            fig.colorbar(cs, ax=ax)
+        if (~np.isfinite(Z)).any():      # invalid states: hatched, never coloured as valid
+            ax.contourf(xs, zs, (~np.isfinite(Z)).astype(float), levels=[0.5, 1.5],
+                        colors="none", hatches=["//"])
+        for p in summary["positions"]:
+            ax.plot(p["x_m"], p["z_m"], MARKERS.get(p["position"], "D"), color="white",
+                    mec="black", ms=7, label=p["position"].replace("_", " "))
+        best = summary["optimum"]
+        if best["feasible"]:
+            ax.plot(best["x_m"], best["z_m"], "*", color="#D55E00", mec="black", ms=13,
+                    label="optimum")
+        ax.set_title(title, fontsize=9)
+        ax.set_xlabel("pack x (m, ahead of the rear contact)")
+        ax.set_ylabel("pack z (m)")
+    axes[0, 0].legend(fontsize=7, loc="upper right")
+    fig.suptitle(f"{summary['label']}: {summary['pack_mass_kg']:g} kg pack", fontsize=10)
+    return fig
+
+
+def table_rows(summaries):
+    rows = []
+    for s in summaries:
+        for p in s["positions"]:
+            rows.append([s["variant"], p["position"], *(p[k] for k in TABLE[2:])])
+        b = s["optimum"]
+        rows.append([s["variant"], "optimum" if b["feasible"] else "optimum (infeasible)",
+                     *(b.get(k) for k in TABLE[2:])])
+    return rows
+
+
+def main(inputs, outputs, params):
+    summaries = []
+    for grid_path, summary_path, figure in zip(inputs["grids"], inputs["summaries"],
+                                               outputs["figures"], strict=True):
+        summary = read_json(summary_path)
+        write_png(figure, contour_figure(read_columns(grid_path), summary))
+        summaries.append(summary)
+    write_rows(outputs["table"], TABLE, table_rows(summaries))

@@ -1,0 +1,116 @@
+"""Figures of the sensitivity study: S1 / ST bars with their intervals per output, the indices
+against sample size, the tornado; and the placement contour maps. Deterministic PNGs."""
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from . import ROOT  # noqa: E402
+
+if (ROOT / "matplotlibrc").exists():
+    matplotlib.rc_file(ROOT / "matplotlibrc")
+
+from solver.io import read_json, read_table, write_png  # noqa: E402
+from solver.studies.sensitivity import OUTPUTS  # noqa: E402
+
+TOP = 10          # parameters shown per output
+
+
+def label(output):
+    name, unit = OUTPUTS[output]
+    return f"{name} ({unit})" if unit != "–" else name
+
+
+def by_output(rows):
+    out = {}
+    for r in rows:
+        out.setdefault(r["output"], []).append(r)
+    return out
+
+
+def indices_figure(rows, summary):
+    groups = by_output(rows)
+    names = list(groups) or ["none"]
+    fig, axes = plt.subplots(len(names), 1, figsize=(7.0, 2.6 * len(names)),
+                             squeeze=False, layout="constrained")
+    for ax, name in zip(axes[:, 0], names, strict=True):
+        if name not in groups:
+            ax.text(0.5, 0.5, "no output could be estimated", ha="center", transform=ax.transAxes)
+            continue
+        top = groups[name][:TOP]
+        y = np.arange(len(top))
+        for shift, key, colour in ((-0.2, "S1", "#0072B2"), (0.2, "ST", "#D55E00")):
+            v = np.array([float(r[key]) for r in top])
+            lo = np.array([float(r[f"{key}_low"]) for r in top])
+            hi = np.array([float(r[f"{key}_high"]) for r in top])
+            ax.barh(y + shift, v, height=0.38, color=colour, label=key,
+                    xerr=[np.clip(v - lo, 0, None), np.clip(hi - v, 0, None)], capsize=2)
+        ax.set_yticks(y, [r["parameter"] for r in top])
+        ax.invert_yaxis()
+        # indices live in [0, 1]; an estimate or interval beyond (a heavy-tailed output) is
+        # clipped at the frame and said so in the title
+        wide = any(float(r[k]) > 1.2 or float(r[k]) < -0.2 for r in top
+                   for k in ("S1_low", "S1_high", "ST_low", "ST_high", "S1", "ST"))
+        ax.set_xlim(-0.2, 1.2)
+        ax.set_xlabel("Sobol' index (bars: 95 % bootstrap interval)")
+        ax.set_title(f"{label(name)}, N = {summary['sample_size']}"
+                     + (" (clipped: estimates outside [-0.2, 1.2])" if wide else ""))
+        ax.legend(loc="lower right")
+    return fig
+
+
+def convergence_figure(rows, indices):
+    groups, conv = by_output(indices), by_output(rows)
+    names = [n for n in groups if n in conv] or ["none"]
+    fig, axes = plt.subplots(1, len(names), figsize=(3.2 * len(names), 3.0),
+                             squeeze=False, layout="constrained")
+    for ax, name in zip(axes[0], names, strict=True):
+        if name not in groups:
+            continue
+        for r in groups[name][:3]:
+            pts = [(int(c["sample_size"]), float(c["ST"])) for c in conv[name]
+                   if c["parameter"] == r["parameter"]]
+            ax.plot(*zip(*pts, strict=True), marker="o", label=f"ST {r['parameter']}")
+        ax.set_xscale("log", base=2)
+        ax.set_xlabel("base samples N")
+        ax.set_title(OUTPUTS[name][0], fontsize=9)
+        ax.legend(fontsize=7)
+    axes[0, 0].set_ylabel("total index ST")
+    return fig
+
+
+def tornado_figure(rows):
+    groups = by_output(rows)
+    names = list(groups)
+    fig, axes = plt.subplots(len(names), 1, figsize=(7.0, 2.4 * len(names)),
+                             squeeze=False, layout="constrained")
+    for ax, name in zip(axes[:, 0], names, strict=True):
+        top = [r for r in groups[name] if r["swing"] not in ("", "nan")][:TOP]
+        if not top:
+            ax.text(0.5, 0.5, f"{OUTPUTS[name][0]}: no valid state at the nominal vehicle",
+                    ha="center", transform=ax.transAxes)
+            ax.set_axis_off()
+            continue
+        nominal = float(top[0]["output_nominal"])
+        y = np.arange(len(top))
+        for key, colour, text in (("output_low", "#0072B2", "-20 %"),
+                                  ("output_high", "#D55E00", "+20 %")):
+            v = np.array([float(r[key]) if r[key] not in ("", "nan") else np.nan for r in top])
+            ax.barh(y, v - nominal, left=nominal, color=colour, alpha=0.8, label=text)
+        ax.axvline(nominal, color="k", lw=0.8)
+        ax.set_yticks(y, [r["parameter"] for r in top])
+        ax.invert_yaxis()
+        ax.set_xlabel(label(name))
+        ax.legend(loc="lower right", fontsize=7)
+    return fig
+
+
+def main(inputs, outputs, params):
+    indices = read_table(inputs["indices"])
+    summary = read_json(inputs["summary"])
+    write_png(outputs["indices"], indices_figure(indices, summary))
+    write_png(outputs["convergence"],
+              convergence_figure(read_table(inputs["convergence"]), indices))
+    write_png(outputs["tornado"], tornado_figure(read_table(inputs["tornado"])))
