@@ -137,8 +137,7 @@ reproduction:
 sensitivity:
   enabled: true
   base: grand_king
-  spread: 0.2             # every parameter uniform over nominal x (1 -+ spread), inside its
-  #                         usual range; the tyres as wheel radius r and crown radius t = r - rho
+  spread: 0.2             # uniform over nominal x (1 -+ spread) inside each key's usual range
   sample_size: 1024       # N base samples (a power of two); N (d + 2) vehicles are solved
   chunks: 4               # jobs the samples are sharded into (changes no result)
 

@@ -68,6 +68,7 @@ class Plan:
     sensitivity: dict = field(default_factory=dict)   # issue 9: the jobs' parameters
     placement: dict = field(default_factory=dict)
     quasi_steady: dict = field(default_factory=dict)   # issue 14: {"aero": ..., "accel": ...}
+    warnings: list = field(default_factory=list)       # the vehicle files' unusual values
 
     def study_ids(self, name) -> list:
         """Every variant a study's table reads (rows, base, bank), sorted."""
@@ -113,7 +114,8 @@ class _Builder:
         self.grid = {"roll_deg": roll_grid(maps["roll_deg"], config_file, "maps.roll_deg"),
                      "radius_m": parse_grid(maps["radius_m"], config_file, "maps.radius_m",
                                             low=0, low_open=True, what="every radius (m)")}
-        self.plan = Plan(config, config_file, {k: v[0] for k, v in self.vehicles.items()})
+        self.plan = Plan(config, config_file, {k: v[0] for k, v in self.vehicles.items()},
+                         warnings=[w for _, v in self.vehicles.values() for w in v.warnings])
         self._by_ident = {}
 
     # ---- helpers

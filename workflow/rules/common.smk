@@ -10,6 +10,8 @@
 from pathlib import Path
 
 from solver.studies.calibration import CALIBRATION_VEHICLE_IDS
+from snakemake.logging import logger as _logger
+
 from solver.base.errors import InputError
 from workflow.lib import plan as _plan
 from workflow.lib import validation_plan as _validation
@@ -34,6 +36,8 @@ try:
     PLAN = _plan.build_plan(config, config_file=CONFIG_FILE)  # validates, fills the defaults
 except InputError as _exc:
     raise PipelineInputError(_exc) from None
+for _warning in PLAN.warnings:  # the vehicle files' unusual values, in the run's log too
+    _logger.warning(f"Warning: {_warning}")
 
 VARIANT_RE = _plan.VARIANT_RE
 GEOMETRY, EQUATIONS = config["maps"]["geometry"], config["maps"]["equations"]

@@ -12,37 +12,39 @@ from pathlib import Path
 
 import yaml
 
-VEHICLE_ROWS = [
-    ("m_f", "m_f", "kg", "front assembly mass"),
-    ("m_r", "m_r", "kg", "rear assembly mass (rider included)"),
-    ("I_xf", "I_xf", "kg m²", "front inertia, x"), ("I_yf", "I_yf", "kg m²", "front inertia, y"),
-    ("I_zf", "I_zf", "kg m²", "front inertia, z (steering axis)"),
-    ("I_xr", "I_xr", "kg m²", "rear inertia, x"), ("I_yr", "I_yr", "kg m²", "rear inertia, y"),
-    ("I_zr", "I_zr", "kg m²", "rear inertia, z"),
-    ("I_xzr", "I_xzr", "kg m²", "rear product of inertia"),
-    ("I_wf", "I_wf", "kg m²", "front wheel spin inertia"),
-    ("I_wr", "I_wr", "kg m²", "rear wheel spin inertia"),
-    ("p", "p", "m", "wheelbase"), ("a_n", "a_n", "m", "normal trail"),
-    ("epsilon_deg", "ε", "deg", "caster angle"),
-    ("r_f", "r_f", "m", "front wheel radius"), ("r_r", "r_r", "m", "rear wheel radius"),
-    ("rho_f", "ρ_f", "m", "front torus centre-line radius"),
-    ("rho_r", "ρ_r", "m", "rear torus centre-line radius"),
-    ("b_r", "b_r", "m", "rear CoM ahead of the rear contact"),
-    ("h_r", "h_r", "m", "rear CoM height"),
-    ("e_f", "e_f", "m", "front CoM offset from the steering axis"),
-    ("l_z", "l_z", "m", "front CoM below Q along the axis"),
-    ("b_q", "b_q", "m", "point Q ahead of the rear contact"), ("h_q", "h_q", "m", "Q height"),
-]
-RIDER_ROWS = [("m_b", "m_b", "kg"), ("I_xb", "I_xb", "kg m²"), ("I_yb", "I_yb", "kg m²"),
-              ("I_zb", "I_zb", "kg m²"), ("b_b", "b_b", "m"), ("h_b", "h_b", "m"),
-              ("l_b", "l_b", "m")]
-TYRE_ROWS = [("d1", "d_1", "–"), ("d2", "d_2", "–"), ("d4", "d_4", "–"), ("d5", "d_5", "–"),
-             ("d6", "d_6", "–"), ("d7", "d_7", "–"), ("C", "C", "–"),
-             ("C_phi", "C_φ / C_λ", "–"), ("N0", "N0 (nominal load)", "N"),
-             ("t0", "t0 (pneumatic trail at zero slip)", "m"),
-             ("M1", "M1 / N (twisting torque per unit load)", "m"),
-             ("lambda_max", "λ_max (slip limit)", "rad"),
-             ("f_w", "f_w (rolling resistance)", "–"), ("C_lambda_scale", "C_λ scale", "–")]
+# The rows of the vehicle tables: (key, symbol); each key's unit and meaning are the vehicle
+# schema's (solver.vehicle.keys), written once there.
+VEHICLE_ROWS = [("m_f", "m_f"), ("m_r", "m_r"), ("I_xf", "I_xf"), ("I_yf", "I_yf"),
+                ("I_zf", "I_zf"), ("I_xr", "I_xr"), ("I_yr", "I_yr"), ("I_zr", "I_zr"),
+                ("I_xzr", "I_xzr"), ("I_wf", "I_wf"), ("I_wr", "I_wr"), ("p", "p"),
+                ("a_n", "a_n"), ("epsilon_deg", "ε"), ("r_f", "r_f"), ("r_r", "r_r"),
+                ("rho_f", "ρ_f"), ("rho_r", "ρ_r"), ("b_r", "b_r"), ("h_r", "h_r"),
+                ("e_f", "e_f"), ("l_z", "l_z"), ("b_q", "b_q"), ("h_q", "h_q")]
+RIDER_ROWS = [("m_b", "m_b"), ("I_xb", "I_xb"), ("I_yb", "I_yb"), ("I_zb", "I_zb"),
+              ("b_b", "b_b"), ("h_b", "h_b"), ("l_b", "l_b")]
+# tyre keys without the wheel suffix; the unit is the front key's
+TYRE_ROWS = [("d1", "d_1"), ("d2", "d_2"), ("d4", "d_4"), ("d5", "d_5"), ("d6", "d_6"),
+             ("d7", "d_7"), ("C", "C"), ("C_phi", "C_φ / C_λ"), ("N0", "N0 (nominal load)"),
+             ("t0", "t0 (pneumatic trail at zero slip)"),
+             ("M1", "M1 / N (twisting torque per unit load)"),
+             ("lambda_max", "λ_max (slip limit)"), ("f_w", "f_w (rolling resistance)"),
+             ("C_lambda_scale", "C_λ scale")]
+
+
+def unit(key: str) -> str:
+    """The schema's unit of a key as printed: kg m^2 as kg m², none as a dash."""
+    from solver.vehicle.keys import unit_of
+
+    return (unit_of(key) or "–").replace("^2", "²")
+
+
+def meaning(key: str) -> str:
+    """The schema's description of a key, up to its unit or first qualifying clause."""
+    from solver.vehicle.keys import description
+
+    return re.split(r" \(|, ", description(key), maxsplit=1)[0]
+
+
 PACKAGES = ["numpy", "scipy", "pandas", "matplotlib", "contourpy", "pillow", "jinja2",
             "markupsafe", "pyyaml", "jsonschema", "snakemake"]
 CODE = ["solver/**/*.py", "solver/**/*.yaml", "workflow/**/*.smk", "workflow/**/*.py",
@@ -67,7 +69,8 @@ def vehicle_params(path: Path) -> dict:
 
     vehicle = load_vehicle(str(path))
     # keys filled by solver.vehicle.estimates (not in the file) are marked in the vehicle table
-    return {**vehicle.params, "_estimated": tuple(r["key"] for r in vehicle.estimated)}
+    return {**vehicle.params, "_estimated": tuple(r["key"] for r in vehicle.estimated),
+            "_warnings": tuple(vehicle.warnings)}
 
 
 def vehicle_tables(vehicles: list[tuple[str, Path]]) -> dict:
@@ -75,21 +78,25 @@ def vehicle_tables(vehicles: list[tuple[str, Path]]) -> dict:
     params = {vid: vehicle_params(p) for vid, p in vehicles}
     cols = [{"id": vid, "name": str(params[vid].get("name", vid)), "file": str(p)}
             for vid, p in vehicles]
-    body = [{"symbol": sym, "unit": unit, "meaning": what,
+    body = [{"symbol": sym, "unit": unit(key), "meaning": meaning(key),
              "values": [params[v].get(key) for v, _ in vehicles],
              "estimated": [key in params[v].get("_estimated", ()) for v, _ in vehicles]}
-            for key, sym, unit, what in VEHICLE_ROWS]
-    rider = [{"symbol": sym, "unit": unit, "values": [params[v].get(key) for v, _ in vehicles]}
-             for key, sym, unit in RIDER_ROWS]
+            for key, sym in VEHICLE_ROWS]
+    rider = [{"symbol": sym, "unit": unit(key),
+              "values": [params[v].get(key) for v, _ in vehicles]} for key, sym in RIDER_ROWS]
     tyre = []
-    for key, sym, unit in TYRE_ROWS:
+    for key, sym in TYRE_ROWS:
         vals = [[params[v].get(f"{key}_f"), params[v].get(f"{key}_r")] for v, _ in vehicles]
         if any(x != [None, None] for x in vals):
-            tyre.append({"symbol": sym, "unit": unit, "values": vals, "pair": True})
-    extra = [{"symbol": "μ_f (front longitudinal force / N_f)", "unit": "–",
+            tyre.append({"symbol": sym, "unit": unit(f"{key}_f"), "values": vals, "pair": True})
+    extra = [{"symbol": "μ_f (front longitudinal force / N_f)", "unit": unit("mu_f"),
               "values": [params[v].get("mu_f") for v, _ in vehicles]}]
+    # the loader's warnings (unusual values), one line each, named by vehicle
+    warnings = [{"vehicle": c["name"], "text": w} for c, (vid, _) in zip(cols, vehicles,
+                                                                          strict=True)
+                for w in params[vid]["_warnings"]]
     return {"columns": cols, "body": body, "rider": rider, "tyre": tyre + extra,
-            "params": params}
+            "params": params, "warnings": warnings}
 
 
 _KEY = re.compile(r"^(?P<indent>\s*)(?:- )?(?P<key>[A-Za-z0-9_]+):\s*(?P<value>[^#]*?)\s*"
