@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: report test lint bench clean
+.PHONY: report test test-fast lint bench clean
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -20,17 +20,24 @@ report: $(STAMP)
 # which owns /etc/slurm/slurm.conf) are built once; a session fixture (the tiny run) once per worker.
 # The golden tests (numbers stored on another machine) run again under numpy's other float64 code
 # paths: without AVX-512 (the path of an AVX2-only CPU) and at the x86-64-v2 baseline. Naming a
-# feature the CPU lacks is harmless, so this runs the same on any x86-64 machine.
+# feature the CPU lacks is harmless, so this runs the same on any x86-64 machine. The two runs
+# go at once, one per core; `wait` on each pid fails the target when either fails.
 NUMPY_PATHS := "X86_V4 AVX512_ICL AVX512_SPR" "X86_V3 X86_V4 AVX512_ICL AVX512_SPR"
 
 test: $(STAMP)
 	$(BIN)/ruff check .
 	$(BIN)/snakemake --lint
 	$(BIN)/python -m pytest -q -n 2 --dist loadfile
-	for features in $(NUMPY_PATHS); do \
+	set -e; pids=""; for features in $(NUMPY_PATHS); do \
 	    NPY_DISABLE_CPU_FEATURES="$$features" $(BIN)/python -m pytest -q -p no:xdist -m golden \
-	        || exit 1; \
-	done
+	        -p no:cacheprovider & pids="$$pids $$!"; \
+	done; for pid in $$pids; do wait $$pid; done
+
+# The inner loop: lint and every test not marked slow (no workflow run, no whole report, no
+# browser or Slurm cluster, no long property search).
+test-fast: $(STAMP)
+	$(BIN)/ruff check .
+	$(BIN)/python -m pytest -q -n 2 --dist loadfile -m "not slow and not slurm and not browser"
 
 # Every figure of issue 10, each with its ratio to the base commit (BASE_REF), and issue 9's
 # sensitivity budget, in one run.

@@ -57,12 +57,31 @@ def pytest_configure(config):
                                        "cluster (Debian's slurm-wlm and munge)")
 
 
+# The files that take longest, longest first (seconds of one worker, measured with
+# --durations on a 2-core machine): started late, one of them is the end of the run with the
+# other worker idle.
+LONG_FILES = ("test_report_many.py",           # 30 vehicles through the pipeline, ~120 s
+              "test_measurement_pipeline.py",  # ~65 s (after the shared tiny report)
+              "test_report_e2e.py",            # ~55 s
+              "test_report_options_e2e.py",    # ~45 s
+              "test_sensitivity_pipeline.py",  # ~40 s
+              "test_solver_fuzz.py",           # ~45 s
+              "test_sensitivity_report.py",    # ~35 s
+              "test_pipeline_e2e.py", "test_pipeline_interrupted.py", "test_report.py")
+
+
 def pytest_collection_modifyitems(config, items):
-    """The Slurm tests first. They take about three minutes of mostly waiting for the cluster,
-    and with `--dist loadfile` a file starts when a worker takes it in collection order: started
-    last, their waiting is the end of the run with the other worker idle; started first, it
-    overlaps the CPU-bound files."""
-    items.sort(key=lambda item: item.get_closest_marker("slurm") is None)   # stable sort
+    """The Slurm tests first, then the longest files. The Slurm tests take about three minutes
+    of mostly waiting for the cluster, and with `--dist loadfile` a file starts when a worker
+    takes it in collection order: started last, their waiting is the end of the run with the
+    other worker idle; started first, it overlaps the CPU-bound files. The same holds for any
+    long file (longest processing time first)."""
+    def rank(item):
+        if item.get_closest_marker("slurm") is not None:
+            return -1
+        name = item.path.name
+        return LONG_FILES.index(name) if name in LONG_FILES else len(LONG_FILES)
+    items.sort(key=rank)   # stable: the order within a file is kept
 
 
 @pytest.hookimpl(hookwrapper=True)

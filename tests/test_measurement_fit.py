@@ -38,6 +38,7 @@ def fits(grand_king, truth):
     return {n: calibrate(grand_king, [circle_tests(truth, n, seed=0)], FIT) for n in (20, 80)}
 
 
+@pytest.mark.slow
 def test_interval_coverage_over_noise_draws(grand_king, truth):
     # a 95 % interval may miss in one draw: over 12 draws at 40 points at least 10 must hold
     hits = np.zeros(2)

@@ -17,6 +17,8 @@ import pytest
 from test_report_fixtures import CHAPTERS, EVIL_NAME, make_figures, render
 
 pytest_plugins = ["test_report_fixtures"]  # the shared `synth` fixture
+# a whole synthetic report is built (about 50 CPU-s, shared by the workers): not in test-fast
+pytestmark = pytest.mark.slow
 
 REPO = Path(__file__).resolve().parents[1]
 

@@ -383,11 +383,19 @@ def render(results: Path, config_file: Path, vehicles_dir: Path, out: Path,
 
 @pytest.fixture(scope="session")
 def synth(tmp_path_factory):
-    """One synthetic results tree with its figures and rendered report, shared by the tests."""
-    root = tmp_path_factory.mktemp("report")
-    results, cfg, vdir = make_results(root)
-    make_figures(results, cfg)
+    """One synthetic results tree with its figures and rendered report, shared read-only by the
+    tests and by the pytest-xdist workers (built once per session: about 50 CPU-s)."""
+    from conftest import built_once
+
+    def build(root: Path) -> None:
+        results, cfg, vdir = make_results(root)
+        make_figures(results, cfg)
+        stats = render(results, cfg, vdir, root / "report.html")
+        (root / "stats.json").write_text(json.dumps(stats), encoding="utf-8")
+
+    root = built_once(tmp_path_factory, "synth", build)
     out = root / "report.html"
-    stats = render(results, cfg, vdir, out)
-    return {"root": root, "results": results, "cfg": cfg, "vdir": vdir, "out": out,
-            "html": out.read_text(encoding="utf-8"), "stats": stats}
+    return {"root": root, "results": root / "results", "cfg": root / "config" / "config.yaml",
+            "vdir": root / "config" / "vehicles", "out": out,
+            "html": out.read_text(encoding="utf-8"),
+            "stats": json.loads((root / "stats.json").read_text(encoding="utf-8"))}

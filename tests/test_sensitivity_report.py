@@ -60,6 +60,7 @@ def test_morris_agreement_names_the_outputs_where_the_screening_differs():
                                                              skip={"torque_R30_phi15"})
 
 
+@pytest.mark.slow
 def test_the_chapter_renders_from_the_study_outputs(tmp_path):
     """Run the study's scripts in-process on a small design, render the report around them."""
     import copy

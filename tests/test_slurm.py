@@ -41,9 +41,12 @@ SLURM_CONF = Path("/etc/slurm/slurm.conf")
 OURS = "# One-node test cluster written by tests/test_slurm.py; removed when the test ends."
 LOCK = Path("/tmp/cornering-slurm-test.lock")  # one test cluster per machine at a time
 NODE = "cornering-node"
-# The plugin polls squeue 2 s after a submission (default 40 s: a real cluster's pace).
+# The plugin polls squeue 2 s after a submission (default 40 s: a real cluster's pace), and then
+# every 2 s (default 10 s): the one-node test cluster answers at once, and every job's
+# completion is otherwise seen up to 10 s late along each chain of dependent jobs.
 SLURM_ARGS = ["--workflow-profile", "profiles/slurm", "--slurm-status-command", "squeue",
-              "--slurm-init-seconds-before-status-checks", "2", "--verbose"]
+              "--slurm-init-seconds-before-status-checks", "2",
+              "--seconds-between-status-checks", "2", "--verbose"]
 # One rule with values no rule declares, so a constant in the submission cannot pass for them.
 OVERRIDES = ["--set-threads", "validation_table=2",
              "--set-resources", "validation_table:mem_mb=1500"]

@@ -11,12 +11,15 @@ import math
 import os
 
 import numpy as np
+import pytest
 from hypothesis import HealthCheck, Phase, given, reject, settings
 from hypothesis import strategies as st
 
 from solver import SCALAR_FIELDS, InputError, phi10, solve, vehicle_from_mapping
 from solver.kernel.batch import UNPHYSICAL, vehicle_batch
 from solver.vehicle.upright import steering_axis_x
+
+pytestmark = pytest.mark.slow    # long property searches (about 45 s): not in test-fast
 
 PROFILES = {                  # state examples; a tenth as many batches (at most 300)
     "ci": dict(max_examples=200),

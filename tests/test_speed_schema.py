@@ -71,6 +71,7 @@ def test_every_shipped_vehicle_is_decided_without_jsonschema(vid):
     assert accepts(VEHICLES[vid], SCHEMA)
 
 
+@pytest.mark.slow
 @settings(max_examples=1500, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(mappings())
 def test_the_subset_accepts_exactly_what_jsonschema_accepts(data):
