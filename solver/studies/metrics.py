@@ -11,7 +11,8 @@ whose line does not exist is NaN in the arrays and value None, valid False in th
 never reported as a number.
 
 Definitions (also printed in the report's model chapter, from DEFINITIONS):
-- phi10: the largest valid roll at R_c = 10 m (thesis Fig 4-8).
+- phi10: the largest valid roll at R_c = 10 m (thesis Fig 4-8), where a tyre reaches its slip
+  limit lambda_max: the edge of the model's validity, not the grip limit.
 - torque / ratio at a reference corner: steering torque tau and steering ratio xi of the
   steady state at that corner; a corner is (radius, roll) or (radius, speed).
 - tau0_speed / delta0_speed: the lowest speed at which the tau = 0 (resp. delta = 0) line
@@ -41,7 +42,8 @@ REFERENCE_CORNERS = (
 LINE_RADIUS_M = 50.0          # where the tau0 and delta0 line speeds are read
 GRADIENT_RADIUS_M = 30.0      # where d tau / d a_y and d phi / d a_y are read
 DEFINITIONS = {
-    "phi10": ("φ10", "deg", "largest valid roll angle at R_c = 10 m"),
+    "phi10": ("φ10", "deg", "roll at R_c = 10 m where a tyre reaches its slip limit λ_max: "
+              "the edge of the model's validity, not the grip limit"),
     "torque": ("τ", "N m", "steering torque of the steady state at the reference corner"),
     "ratio": ("ξ", "–", "steering ratio R_O / R_C of the steady state at the reference corner"),
     "tau0_speed": ("V(τ0)", "km/h", "lowest speed at which the τ = 0 line crosses R_c"),
