@@ -295,6 +295,11 @@ def _batch(base, names, values):
     return vehicle_batch(base, **arrays)
 
 
+def sample_reasons(base, names, values):
+    """Per sample, the rule its vehicle breaks ('' for a vehicle that can exist)."""
+    return np.asarray(_batch(base, names, values).reasons, dtype=object).ravel()
+
+
 def vehicle_outputs(base, names, values, *, phi10_resolution_deg=1e-3, outputs=None):
     """Outputs (dict name -> array of len(values), NaN where invalid) of base vehicle samples
     with parameters `names` set to the columns of `values` (samples, len(names)): the

@@ -81,13 +81,18 @@ def convergence_figure(rows, indices):
     return fig
 
 
+def _finite(cell) -> bool:
+    return cell not in ("", "nan", None) and np.isfinite(float(cell))
+
+
 def tornado_figure(rows):
     groups = by_output(rows)
     names = list(groups)
     fig, axes = plt.subplots(len(names), 1, figsize=(7.0, 2.4 * len(names)),
                              squeeze=False, layout="constrained")
     for ax, name in zip(axes[:, 0], names, strict=True):
-        top = [r for r in groups[name] if r["swing"] not in ("", "nan")][:TOP]
+        top = [r for r in groups[name] if _finite(r["output_low"]) or _finite(r["output_high"])]
+        top = top[:TOP]
         if not top:
             ax.text(0.5, 0.5, f"{OUTPUTS[name][0]}: no valid state at the nominal vehicle",
                     ha="center", transform=ax.transAxes)
@@ -97,10 +102,19 @@ def tornado_figure(rows):
         y = np.arange(len(top))
         for key, colour, text in (("output_low", "#0072B2", "-20 %"),
                                   ("output_high", "#D55E00", "+20 %")):
-            v = np.array([float(r[key]) if r[key] not in ("", "nan") else np.nan for r in top])
+            v = np.array([float(r[key]) if _finite(r[key]) else np.nan for r in top])
             ax.barh(y, v - nominal, left=nominal, color=colour, alpha=0.8, label=text)
         ax.axvline(nominal, color="k", lw=0.8)
-        ax.set_yticks(y, [r["parameter"] for r in top])
+        # a side with no value is marked on the nominal line and its reason named in the label
+        labels = []
+        for j, r in enumerate(top):
+            missing = [f"{side}: {r[f'{key}_reason'] or 'no value'}"
+                       for side, key in (("-20 %", "low"), ("+20 %", "high"))
+                       if not _finite(r[f"output_{key}"])]
+            if missing:
+                ax.plot([nominal], [j], marker="x", color="k", ms=6)
+            labels.append(r["parameter"] + (f" ({'; '.join(missing)})" if missing else ""))
+        ax.set_yticks(y, labels)
         ax.invert_yaxis()
         ax.set_xlabel(label(name))
         ax.legend(loc="lower right", fontsize=7)

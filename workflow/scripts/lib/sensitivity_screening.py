@@ -10,7 +10,11 @@ from solver.vehicle import load_vehicle
 
 MORRIS_HEADER = ("output", "parameter", "mu", "mu_star", "sigma")
 TORNADO_HEADER = ("output", "parameter", "nominal_value", "low_value", "high_value",
-                  "output_nominal", "output_low", "output_high", "swing")
+                  "output_nominal", "output_low", "output_high", "swing", "low_reason",
+                  "high_reason")
+# why a side of a tornado bar has no value: its vehicle breaks a rule (the batch's reason), or
+# the vehicle exists and the output has no valid state (beyond the tyres' slip limit, say)
+NO_VALID_STATE = "no valid state"
 
 
 def _outputs(params, base, values):
@@ -46,14 +50,20 @@ def tornado(params, base):
     values[1 + idx, idx] = nominal * (1 - params["spread"])
     values[1 + d + idx, idx] = nominal * (1 + params["spread"])
     out = _outputs(params, base, values)
+    vehicles = sa.sample_reasons(base, names, values)
     rows = []
     for name in params["outputs"]:
         y = out[name]
+        reason = np.where(np.isfinite(y), "", np.where(vehicles == "", NO_VALID_STATE, vehicles))
         swing = np.abs(y[1 + d + idx] - y[1 + idx])
-        order = np.argsort(-np.where(np.isfinite(swing), swing, -1.0), kind="stable")
+        # a bar with one side invalid is kept, ranked by its valid side's change (never dropped)
+        one_side = np.fmax(np.abs(y[1 + idx] - y[0]), np.abs(y[1 + d + idx] - y[0]))
+        rank = np.where(np.isfinite(swing), swing, np.where(np.isfinite(one_side), one_side, -1.0))
+        order = np.argsort(-rank, kind="stable")
         for i in order:
             rows.append([name, names[i], nominal[i], values[1 + i, i], values[1 + d + i, i],
-                         y[0], y[1 + i], y[1 + d + i], swing[i]])
+                         y[0], y[1 + i], y[1 + d + i], swing[i], reason[1 + i],
+                         reason[1 + d + i]])
     return rows
 
 
