@@ -4,15 +4,17 @@
 # one of its fields (source, study, variant, item, quantity, unit, verdict) matches the row's
 # column of that name (shell-style globs). The first cause with a matching selector explains the
 # row; rows with no match fall to `default`. The report groups the rows by cause and prints the
-# text as it is (escaped). Text containing "TODO" is shown highlighted: a hypothesis, not yet
-# checked.
+# text as it is (escaped). A cause's `open` is what it leaves unsettled: the report prints it
+# highlighted beside the cause and again under "Open questions" at the end of the chapter.
 default:
   cause: Not explained case by case
   text: >-
-    TODO: not explained case by case. Known causes that act everywhere: the unstated nominal load N0 (calibrated
+    Known causes that act everywhere: the unstated nominal load N0 (calibrated
     on one case only, so every other value is a prediction); the thesis's three fixed passes against our
     converged solution; the appendix program's departures from the printed equations (tyre-moment sign,
     front camber, rear D0 typo), shown separately in this chapter.
+  open: >-
+    Which of these causes moves each such row has not been worked out row by row.
 causes:
 - cause: A region that does not occur here
   match:
@@ -93,8 +95,10 @@ causes:
     thesis's 27–60 km/h. The net torque is a small difference of large parts (Chapter 9: the normal-force
     and lateral-force parts nearly cancel), so a few millimetres of placement or a 1–2 N m part moves
     the line; with thesis geometry and printed equations it disappears altogether (model-options section).
-    Region I ends at the τ0 line, so its upper speed and roll follow it. TODO: the upper roll ends (our
-    φ10 at large radius against the thesis's 20–24°) not checked one by one.
+    Region I ends at the τ0 line, so its upper speed and roll follow it.
+  open: >-
+    The upper roll ends of the regions (our φ10 at large radius against the thesis's 20–24°) have not
+    been compared one by one.
 - cause: Banked-road regions inherit the flat road's questions
   match:
   - source: Table 5-9
@@ -102,7 +106,9 @@ causes:
     The banked-road regions inherit the flat road's low δ0 line and the position of its τ0 line (see the
     items above); on top, our roll is measured from the road normal (as Fig. 5-17 of the thesis defines it), Table 5-9's apparently
     from the vertical, which offsets the roll ranges by the bank angle, and the signs 'mixed' on the δ0
-    and ξ1 lines and in I′ mean the torque changes sign along them here. TODO: not checked row by row.
+    and ξ1 lines and in I′ mean the torque changes sign along them here.
+  open: >-
+    Whether these causes account for each row of Table 5-9 has not been worked out row by row.
 - cause: 'Torque direction: a mean over the whole map'
   match:
   - quantity: torque
@@ -128,9 +134,11 @@ causes:
     A line's direction compares its speed at the radii of line_radii_m. Parameters that change the slip
     balance or the torque only slightly (r_r, r_f, m_f, lean) move the δ0 (ξ∞) line by a fraction of a
     km/h and the τ0 line by about 1 km/h, so the verdict can flip on the smallest difference between our
-    tyre data and the thesis's. For the wheelbase (Table 4-7) every direction is opposite to the thesis's:
-    TODO, not explained (the thesis's p study also gives φ10 21 / 29.2° where the D0 typo of its program
-    explains most of the change, see the φ10 cause).
+    tyre data and the thesis's.
+  open: >-
+    For the wheelbase (Table 4-7) every direction is opposite to the thesis's, unexplained: the
+    thesis's p study also gives φ10 21 / 29.2°, where the D0 typo of its program explains most of
+    the change (see the φ10 cause).
 - cause: 'Sideways lean: a different rider model'
   match:
   - quantity: phi10

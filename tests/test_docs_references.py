@@ -1,8 +1,9 @@
 """Every document the repository refers to is in the repository.
 
 A reader who clones the repository must be able to follow each reference. So:
-- no file outside docs/ cites the specification that lived outside the repository (the word
-  SPEC followed by a section mark, a section number, "section", "decision" or ".md");
+- no file outside docs/ cites the specification that lived outside the repository (its
+  four-letter name, see EXTERNAL_SPEC, followed by a section mark, a section number, "section",
+  "decision" or ".md");
 - every `docs/<name>.md §N[.M]` reference names a file of the repository and a numbered
   heading of it (`## N. ...`, `### N.M ...`); inside docs/<name>.md a bare `§N.M` is a
   reference to its own headings;

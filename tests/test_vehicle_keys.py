@@ -26,8 +26,8 @@ GTR = yaml.safe_load((ROOT / "config" / "vehicles" / "gtr.yaml").read_text(encod
 RIDER = ("m_b", "I_xb", "I_yb", "I_zb", "b_b", "h_b", "l_b")
 # A spec-sheet vehicle: what a brochure and a tape measure give. The inertias are written
 # `estimate`, the front centre of mass (e_f, l_z) is left out, there is no rider block.
-SPEC = {k: v for k, v in GTR.items() if k not in RIDER and k not in ("e_f", "l_z")}
-SPEC.update({k: "estimate" for k in ESTIMABLE if k not in ("e_f", "l_z")})
+SHEET = {k: v for k, v in GTR.items() if k not in RIDER and k not in ("e_f", "l_z")}
+SHEET.update({k: "estimate" for k in ESTIMABLE if k not in ("e_f", "l_z")})
 # the keys such a file must write: the schema's required ones that no rule estimates
 REQUIRED = [k for k in vehicle_schema()["required"] if k not in ESTIMABLE]
 
@@ -45,7 +45,7 @@ def _renamed(data, old, new):
 
 
 def test_the_spec_sheet_vehicle_loads_with_everything_estimated():
-    vehicle = vehicle_from_mapping(SPEC, source="spec.yaml")
+    vehicle = vehicle_from_mapping(SHEET, source="spec.yaml")
     assert {r["key"] for r in vehicle.estimated} == set(ESTIMABLE)
     assert vehicle.warnings == ()
     assert REQUIRED == ["name", "m_f", "m_r", "p", "a_n", "epsilon_deg", "r_f", "r_r", "rho_f",
@@ -54,7 +54,7 @@ def test_the_spec_sheet_vehicle_loads_with_everything_estimated():
 
 @pytest.mark.parametrize("key", REQUIRED)
 def test_a_dropped_key_is_named(key):
-    error, message = _error({k: v for k, v in SPEC.items() if k != key})
+    error, message = _error({k: v for k, v in SHEET.items() if k != key})
     assert error.code == "missing_key" and error.keys[0] == key
     assert f"missing required key '{key}'" in message, message
     if key.startswith("rho_"):      # or its crown radius
@@ -65,7 +65,7 @@ def test_a_dropped_key_is_named(key):
 
 
 def test_a_dropped_key_an_estimate_needs_says_so():
-    _, message = _error({k: v for k, v in SPEC.items() if k != "h_r"})
+    _, message = _error({k: v for k, v in SHEET.items() if k != "h_r"})
     assert message == ("spec.yaml: missing required key 'h_r': rear centre-of-mass height (m), "
                        "> 0; the estimates of I_xr need it")
 
@@ -81,22 +81,22 @@ def _misspellings(key):
 
 @pytest.mark.parametrize("key, wrong", [(k, w) for k in REQUIRED for w in _misspellings(k)])
 def test_a_misspelt_key_is_named_with_the_key_it_means(key, wrong):
-    error, message = _error(_renamed(SPEC, key, wrong))
+    error, message = _error(_renamed(SHEET, key, wrong))
     assert error.code == "unknown_key" and error.keys == (wrong,)
     assert f"unknown key '{wrong}' (did you mean '{key}'?)" in message, message
 
 
 def test_the_finding_hr_names_hr_not_e_f():
-    _, message = _error(_renamed(SPEC, "h_r", "hr"))
+    _, message = _error(_renamed(SHEET, "h_r", "hr"))
     assert message == ("spec.yaml: unknown key 'hr' (did you mean 'h_r'?); expected only the "
                        "thesis symbols of the vehicle schema")
 
 
 @pytest.mark.parametrize("key", REQUIRED)
 def test_a_negative_value_is_named_by_its_key(key):
-    value = SPEC[key]
+    value = SHEET[key]
     negative = -1 if isinstance(value, str) else -value
-    data = {**SPEC, key: negative}
+    data = {**SHEET, key: negative}
     if key == "a_n":     # a negative normal trail exists: accepted, with a warning
         vehicle = vehicle_from_mapping(data, source="spec.yaml")
         assert vehicle.warnings == (f"spec.yaml: key 'a_n': {negative:g} m is plausible but "
@@ -108,7 +108,7 @@ def test_a_negative_value_is_named_by_its_key(key):
 
 
 def test_a_negative_mass_names_the_mass_not_a_derived_inertia():
-    _, message = _error({**SPEC, "m_f": -0.3})
+    _, message = _error({**SHEET, "m_f": -0.3})
     assert message == ("spec.yaml: key 'm_f': value -0.3 is not allowed; expected front assembly "
                        "mass (kg), > 0")
     assert "I_wf" not in message
@@ -152,14 +152,14 @@ def test_grand_king_crown_radius_is_usual():
 
 @pytest.mark.parametrize("wheel", ["f", "r"])
 def test_rho_and_t_of_one_wheel_both_given_is_one_line_naming_both(wheel):
-    error, message = _error({**SPEC, f"t_{wheel}": 0.04})
+    error, message = _error({**SHEET, f"t_{wheel}": 0.04})
     assert error.code == "crown_both_given" and error.keys == (f"rho_{wheel}", f"t_{wheel}")
     assert f"keys 'rho_{wheel}' and 't_{wheel}' both given; expected exactly one" in message
 
 
 @pytest.mark.parametrize("wheel", ["f", "r"])
 def test_neither_rho_nor_t_is_one_line_naming_both(wheel):
-    _, message = _error({k: v for k, v in SPEC.items() if k != f"rho_{wheel}"})
+    _, message = _error({k: v for k, v in SHEET.items() if k != f"rho_{wheel}"})
     assert f"missing required key 'rho_{wheel}' or 't_{wheel}'" in message
 
 
@@ -170,7 +170,7 @@ def test_neither_rho_nor_t_is_one_line_naming_both(wheel):
           "did you mean 0.045 m (the value in millimetres)?"]),
 ])
 def test_a_bad_crown_radius_is_named_as_written(value, words):
-    data = _renamed(SPEC, "rho_f", "t_f")
+    data = _renamed(SHEET, "rho_f", "t_f")
     data["t_f"] = value
     error, message = _error(data)
     assert error.keys[0] == "t_f"
@@ -179,7 +179,7 @@ def test_a_bad_crown_radius_is_named_as_written(value, words):
 
 
 def test_a_spec_sheet_crown_radius_written_as_rho_is_one_warning():
-    vehicle = vehicle_from_mapping({**SPEC, "rho_f": 0.05}, source="scooter.yaml")
+    vehicle = vehicle_from_mapping({**SHEET, "rho_f": 0.05}, source="scooter.yaml")
     assert vehicle.warnings == (
         "scooter.yaml: key 'rho_f': 0.05 m gives the crown radius t_f = r_f - rho_f = 0.167 m, "
         "unusual (usually 0.02 to 0.12 m; rho_f usually 0.1 to 0.45 m); rho_f is the torus "
@@ -219,7 +219,7 @@ def test_an_impossible_position_is_an_error_naming_its_key(change, code, words):
 
 def test_an_estimated_key_in_a_message_is_marked_estimated():
     # a front centre of mass so low on the axis that even the estimated e_f cannot lift it
-    _, message = _error({**SPEC, "l_z": 1.45})
+    _, message = _error({**SHEET, "l_z": 1.45})
     assert "'e_f' (estimated)" in message and "'l_z'," in message
 
 

@@ -267,8 +267,8 @@ class Context:
                 if all(fnmatch.fnmatchcase(str(row.get(k) or ""), str(v))
                        for k, v in sel.items()):
                     return c
-        return self.notes.get("default") or {"cause": "Not explained",
-                                             "text": "TODO: explain this disagreement."}
+        return self.notes.get("default") or {"cause": "Not explained", "text": "",
+                                             "open": "This disagreement is not explained."}
 
     def validation(self) -> dict:
         rows = []
@@ -279,13 +279,13 @@ class Context:
                        flag=flag, label=self.label(r["variant"]) if r["variant"] else "")
             if flag:
                 c = self.cause(row)
-                row.update(cause=c["cause"], note=c["text"], todo="TODO" in c["text"])
+                row.update(cause=c["cause"], note=c["text"], open=c.get("open", ""))
             rows.append(row)
         groups: dict[str, dict] = {}
         for r in rows:
             if r["flag"]:
                 g = groups.setdefault(r["cause"], {"cause": r["cause"], "note": r["note"],
-                                                   "todo": r["todo"], "rows": [], "cases": {}})
+                                                   "open": r["open"], "rows": [], "cases": {}})
                 g["rows"].append(r)
                 # one entry per published case (source, variant, item): its flagged
                 # quantities listed together, so a region's six range ends take one line
