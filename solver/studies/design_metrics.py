@@ -29,16 +29,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..kernel.batch import VehicleBatch
-from ..states import phi10, solve
-from .metrics import as_column, line_speeds, samples_of
+from ..states import PHI10_RADIUS_M, phi10, solve
+from .metrics import LINE_RADIUS_M, as_column, check_options, line_speeds, samples_of
 
 SPEEDS_KMH = (30.0, 50.0, 80.0)
 ACCELS_G = (0.1, 0.2, 0.3)
 LIMIT_RADII_M = (10.0, 50.0)
-LINE_RADIUS_M = 50.0
 GRADIENT_ACCELS_G = (0.05, 0.15)
 NO_LINE = "no_line"                  # the line does not cross the radius below phi10
-SOLVE_OPTIONS = ("bank_deg", "geometry", "equations", "tyres", "tol", "rear_d0_typo")
 
 
 @dataclass(frozen=True)
@@ -65,7 +63,7 @@ def metric_table(speeds_kmh=SPEEDS_KMH, accels_g=ACCELS_G, limit_radii_m=LIMIT_R
     """Every designer metric for the given corners, in print order."""
     out = [Metric("phi10_deg", "φ10", "deg", "roll at R 10 m where a tyre reaches its slip "
                   "limit λ_max (the edge of the model's validity, not the grip limit)",
-                  "phi10", radius_m=10.0)]
+                  "phi10", radius_m=PHI10_RADIUS_M)]
     for r in limit_radii_m:
         out.append(Metric(f"max_lateral_accel_g_R{_number(r)}", "a_y,max", "g",
                           f"largest lateral acceleration at R {_number(r)} m before a tyre "
@@ -102,17 +100,11 @@ METRICS = metric_table()
 BY_NAME = {m.name: m for m in METRICS}
 
 
-def _check_options(options):
-    unknown = set(options) - set(SOLVE_OPTIONS)
-    if unknown:
-        raise TypeError(f"design_metrics: unknown option(s) {', '.join(sorted(unknown))}")
-
-
 def design_metrics(vehicle, *, table=METRICS, phi10_resolution_deg=1e-3,
                    **options) -> tuple[dict, dict]:
     """({name: values (n,)}, {name: reasons (n,) object, '' where valid}) for the samples of a
     Vehicle (n = 1) or a VehicleBatch, every metric of `table` solved for all samples at once."""
-    _check_options(options)
+    check_options(options, "design_metrics")
     batch: VehicleBatch = samples_of(vehicle)
     n = batch.size
     values, reasons = {}, {}
@@ -129,7 +121,7 @@ def design_metrics(vehicle, *, table=METRICS, phi10_resolution_deg=1e-3,
     # the line scans run up to phi10, as the characteristic chart's lines do
     radii = {m.radius_m for m in table if m.kind in ("phi10", "max_accel")}
     if any(m.kind == "line" for m in table):
-        radii.add(10.0)
+        radii.add(PHI10_RADIUS_M)
     for r in sorted(radii):
         limits[r] = np.asarray(phi10(batch, radius_m=r, resolution_deg=phi10_resolution_deg,
                                      **options), dtype=float).reshape(n)
@@ -173,7 +165,7 @@ def design_metrics(vehicle, *, table=METRICS, phi10_resolution_deg=1e-3,
     lines = [m for m in table if m.kind == "line"]
     for r in sorted({m.radius_m for m in lines}):
         here = [m for m in lines if m.radius_m == r]
-        top = np.where(np.isfinite(limits[10.0]), limits[10.0], 0.0)
+        top = np.where(np.isfinite(limits[PHI10_RADIUS_M]), limits[PHI10_RADIUS_M], 0.0)
         speeds = line_speeds(batch, [m.field for m in here], r, top, options)
         for m, speed in zip(here, speeds, strict=True):
             put(m, speed, np.where(np.isfinite(speed), "", NO_LINE))

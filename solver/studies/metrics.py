@@ -77,10 +77,11 @@ def as_column(batch: VehicleBatch) -> VehicleBatch:
                         map_arrays(batch.constants, lambda a: a.reshape(n, 1)))
 
 
-def _check_options(options):
+def check_options(options, caller="metrics"):
+    """TypeError naming the options `solve()` does not take."""
     unknown = set(options) - set(SOLVE_OPTIONS)
     if unknown:
-        raise TypeError(f"metrics: unknown option(s) {', '.join(sorted(unknown))}")
+        raise TypeError(f"{caller}: unknown option(s) {', '.join(sorted(unknown))}")
 
 
 def batch_metrics(vehicle, *, quantities=QUANTITIES, corners=REFERENCE_CORNERS,
@@ -89,7 +90,7 @@ def batch_metrics(vehicle, *, quantities=QUANTITIES, corners=REFERENCE_CORNERS,
                   gradient_step_deg=1.0, phi10_resolution_deg=1e-3, **options) -> dict:
     """{(quantity, corner key or ''): array (n,)} for the samples of `vehicle`, NaN where the
     metric has no valid value; only the `quantities` asked for are solved."""
-    _check_options(options)
+    check_options(options)
     batch = samples_of(vehicle)
     out = {}
     p10 = phi10(batch, resolution_deg=phi10_resolution_deg, **options)

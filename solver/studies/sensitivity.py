@@ -23,6 +23,7 @@ import numpy as np
 # plan (TENSOR_SCALES), the report and the figure jobs (OUTPUTS) import this module for its
 # tables only, the plan on every `snakemake` call, a dry run included.
 from ..kernel.batch import vehicle_batch
+from ..vehicle.keys import usual_range
 from .metrics import LINE_RADIUS_M, REFERENCE_CORNERS, batch_metrics
 
 
@@ -233,15 +234,6 @@ def study_parameters(base):
     numeric = [k for k, v in base.params.items()
                if isinstance(v, (int, float)) and not isinstance(v, bool)]
     return sorted(numeric) + sorted(TENSOR_SCALES) + sorted(CROWN_RADII)
-
-
-def usual_range(name):
-    """The schema's usual range (x-usual) of a study parameter, or None (a tensor scale: its
-    moments keep their shape, so their usual ranges bound the scale; see parameter_bounds)."""
-    from ..vehicle.keys import properties
-    prop = properties().get(name, {})
-    usual = prop.get("x-usual")
-    return (float(usual[0]), float(usual[1])) if usual else None
 
 
 def parameter_bounds(base, names, spread, ranges=None):

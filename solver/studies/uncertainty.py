@@ -20,7 +20,7 @@ from ..kernel.batch import vehicle_batch
 
 QUANTILES = (0.05, 0.95)
 DRAWS = 256
-TYRE_KEYS = ("d1", "d2", "d4", "d5", "d6", "d7", "C", "C_phi")
+UNCERTAIN_TYRE_KEYS = ("d1", "d2", "d4", "d5", "d6", "d7", "C", "C_phi")
 
 
 @dataclass(frozen=True)
@@ -38,7 +38,7 @@ def tyre_source(vehicle, relative_spread):
     its value x (1 -+ relative_spread)."""
     bounds = {}
     for wheel in ("f", "r"):
-        for key in TYRE_KEYS:
+        for key in UNCERTAIN_TYRE_KEYS:
             value = float(vehicle.params[f"{key}_{wheel}"])
             low, high = sorted((value * (1 - relative_spread), value * (1 + relative_spread)))
             bounds[f"{key}_{wheel}"] = (low, high)

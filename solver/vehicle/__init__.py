@@ -275,16 +275,8 @@ def vehicle_from_mapping(data, source="<memory>") -> Vehicle:
     params = {**defaults("tyre"), **defaults("vehicle"), **completed}
     context = Context(written=data, estimated=estimated_keys)
     warnings = _check_consistency(params, source, context, warnings)
-    schema = vehicle_schema()
-    if not accepts(completed, schema):
-        # a derived value the written keys did not show (the checks above make it rare):
-        # jsonschema has the last word and gives the message (imported only here: it costs a
-        # third of a small map's start-up)
-        import jsonschema
-        validator = jsonschema.Draft202012Validator(schema)
-        errors = sorted(validator.iter_errors(completed), key=lambda e: (list(e.path), e.message))
-        if errors:
-            raise _schema_error(errors[0], source, schema)
+    # a derived value the written keys did not show (the checks above make it rare)
+    _check_schema(completed, vehicle_schema(), source)
     texts = tuple(w.text for w in warnings)
     vehicle = Vehicle(params=params, source=source, estimated=estimated, warnings=texts)
     if estimated:
@@ -373,13 +365,7 @@ def check_written_keys(data: dict, source="<memory>") -> list:
         if isinstance(value, bool) and key != "accept_triangle_violation":
             raise InputError(f"{source}: key {key!r}: value {value!r} is a boolean; "
                              f"expected {description(key)}", code="boolean", keys=(key,))
-    schema = _written_schema()
-    if not accepts(values, schema):
-        import jsonschema  # only for a file with an error (its import is slow)
-        validator = jsonschema.Draft202012Validator(schema)
-        errors = sorted(validator.iter_errors(values), key=lambda e: (list(e.path), e.message))
-        if errors:
-            raise _schema_error(errors[0], source, schema)
+    _check_schema(values, _written_schema(), source)
     for key in ("CxA", "CzA"):        # air needs a point to act at (solver.kernel.quasi_steady)
         if values.get(key, 0) > 0 and not ("b_a" in values and "h_a" in values):
             missing = "b_a" if "b_a" not in values else "h_a"
@@ -428,6 +414,19 @@ def _short(value, limit=60):
     """repr of a value for a one-line message, cut to `limit` characters."""
     text = repr(value)
     return text if len(text) <= limit else text[:limit - 3] + "..."
+
+
+def _check_schema(document, schema, source):
+    """The first schema error of `document` as one InputError line. The fast subset decides
+    validity (solver.base.schema_subset); jsonschema, imported only for a document it rejects
+    (its import costs a third of a small map's start-up), has the last word and the message."""
+    if accepts(document, schema):
+        return
+    import jsonschema
+    validator = jsonschema.Draft202012Validator(schema)
+    errors = sorted(validator.iter_errors(document), key=lambda e: (list(e.path), e.message))
+    if errors:
+        raise _schema_error(errors[0], source, schema)
 
 
 def _schema_error(error, source, schema):

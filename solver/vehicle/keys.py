@@ -51,6 +51,12 @@ def schema_bounds() -> dict:
             for key in properties() if resolved(key).get("type") == "number"}
 
 
+def usual_range(key):
+    """(low, high) of a key's usual range (x-usual), or None for a key without one."""
+    usual = properties().get(key, {}).get("x-usual")
+    return (float(usual[0]), float(usual[1])) if usual else None
+
+
 def description(key) -> str:
     """What the key means, as the schema states it (for messages)."""
     return properties().get(key, {}).get("description", "a value allowed by the vehicle schema")

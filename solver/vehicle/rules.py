@@ -40,7 +40,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .bodies import classify_moments
-from .keys import properties, schema_bounds
+from .keys import schema_bounds, usual_range
 from .upright import front_com_upright
 
 ERROR, WARNING = "error", "warning"
@@ -166,7 +166,7 @@ def _tensor_rules(body):
 
 # ---------------------------------------------------------------------------- crown radii
 def _usual(key):
-    return tuple(properties()[key]["x-usual"])
+    return usual_range(key)
 
 
 def _crown_rules(w):
