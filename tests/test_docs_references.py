@@ -2,7 +2,7 @@
 
 A reader who clones the repository must be able to follow each reference. So:
 - no file outside docs/ cites the specification that lived outside the repository (its
-  four-letter name, see EXTERNAL_SPEC, followed by a section mark, a section number, "section",
+  four-letter name, see EXTERNAL_CITATION, followed by a section mark, a section number, "section",
   "decision" or ".md");
 - every `docs/<name>.md §N[.M]` reference names a file of the repository and a numbered
   heading of it (`## N. ...`, `### N.M ...`); inside docs/<name>.md a bare `§N.M` is a
@@ -25,7 +25,7 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[1]
 # the word, then what makes it a citation of that document (written so this file has none)
-EXTERNAL_SPEC = re.compile(r"\bS[P]EC\b(?:\.md\b|\s*(?:§|sections?\b|decision\b|\d))")
+EXTERNAL_CITATION = re.compile(r"\bS[P]EC\b(?:\.md\b|\s*(?:§|sections?\b|decision\b|\d))")
 DOC_REF = re.compile(r"\bdocs/([A-Za-z0-9_-]+\.md)((?:\s*(?:,|and|or|/)?\s*§\d+(?:\.\d+)*)*)")
 SECTION = re.compile(r"§(\d+(?:\.\d+)*)")
 HEADING = re.compile(r"^#{1,6}\s+(\d+(?:\.\d+)*)\.?\s", re.MULTILINE)
@@ -66,7 +66,7 @@ def external_spec_references(files, root: Path = REPO) -> list[str]:
         if text is None:
             continue
         for number, line in enumerate(text.splitlines(), 1):
-            if EXTERNAL_SPEC.search(line):
+            if EXTERNAL_CITATION.search(line):
                 found.append(f"{name}:{number}: {line.strip()}")
     return found
 
@@ -173,8 +173,8 @@ def test_the_checks_find_what_they_are_for(tmp_path):
         "docs/MODEL.md": "## 1. One\n### 1.2 Two\nSee §1.2 and §7.\n"
                          "[`solver/a.py: here, gone`] [`solver/missing.py`]\n",
         "solver/a.py": f"# {word} §3.5\n# {word} section 2\n# {word}.md\n"
-                       f"# {docs}MODEL.md §1.2 and §1.3, {docs}NOPE.md §1\n_SPECIAL = 1\n"
-                       "MAP_SPECS = []\ndef here():\n    pass\n",
+                       f"# {docs}MODEL.md §1.2 and §1.3, {docs}NOPE.md §1\n_{word}IAL = 1\n"
+                       f"MAP_{word}S = []\ndef here():\n    pass\n",
     })
     assert [r.split(":")[1] for r in external_spec_references(files, tmp_path)] == ["1", "2", "3"]
     problems = broken_doc_references(files, tmp_path)

@@ -32,7 +32,7 @@ JSON_DIGITS = 8          # of a float in a results JSON file
 CHUNK_ROWS = 20_000      # rows formatted at once (bounds the memory of a large table)
 BOOL_FIELDS = ("valid", "converged")
 TEXT_FIELDS = ("invalid_reason", "region")
-_SPECIAL = frozenset(',"\r\n')
+_QUOTE_NEEDED = frozenset(',"\r\n')
 
 
 # --------------------------------------------------------------------------- cells
@@ -67,7 +67,7 @@ def _column_cells(values, digits: int) -> tuple[str, list]:
 
 def _quoted(text: str) -> str:
     """The csv module's minimal quoting, for text cells."""
-    if _SPECIAL.isdisjoint(text):
+    if _QUOTE_NEEDED.isdisjoint(text):
         return text
     return '"' + text.replace('"', '""') + '"'
 

@@ -30,7 +30,7 @@ LINE_STYLE = {
 }
 REGION_COLOURS = {"I": "#B7E4C7", "I'": "#D8F3DC", "I''": "#FDE2B3", "II": "#CFE3F5",
                   "III": "#F6C6B4", "IV": "#E0E0E0"}
-MAP_SPECS = [
+MAP_PANELS = [
     ("roll_deg", "Roll angle φ (deg)", np.arange(0, 31, 2.5), "cividis", "%.1f°"),
     ("steer_deg", "Steering angle δ (deg)", None, "PuOr_r", "%.2f°"),
     ("steering_ratio", "Steering ratio ξ (–)", None, "PuOr_r", "%g"),
@@ -138,7 +138,7 @@ def maps_figure(m: rd.MapView, title: str):
     # solver was a third of the drawing time (the figure shows the same)
     fig, axes = plt.subplots(2, 2, figsize=(11, 8.2))
     fig.subplots_adjust(left=0.06, right=0.98, bottom=0.07, top=0.93, wspace=0.22, hspace=0.3)
-    for ax, (field, label, levels, cmap, fmt) in zip(axes.ravel(), MAP_SPECS, strict=True):
+    for ax, (field, label, levels, cmap, fmt) in zip(axes.ravel(), MAP_PANELS, strict=True):
         contour_map(ax, m, field, label, levels, cmap, fmt)
     fig.suptitle(tex_safe(title) + " — hatched: invalid (tyre slip beyond limit)", fontsize=10)
     return fig
