@@ -218,8 +218,9 @@ class Whipple:
             d = self.rates(np.array([roll_rad, z[0], 0.0, u6, 0.0]), z[1])
             return d[[2, 4]]
 
-        sol = scipy.optimize.root(acc, [steer_guess, 0.0], method="hybr", tol=1e-14)
-        assert sol.success, sol.message
+        sol = scipy.optimize.root(acc, [steer_guess, 0.0], method="hybr", tol=1e-13)
+        # (hybr may stop at its tolerance's limit; the accelerations say whether it is there)
+        assert np.abs(acc(sol.x)).max() < 1e-10, (sol.message, acc(sol.x))
         delta, torque = sol.x
         x = np.array([roll_rad, delta, 0.0, u6, 0.0])
         theta = self.pitch(roll_rad, delta)

@@ -23,6 +23,7 @@ from .modes import (
 )
 from .turn_dynamics import TurnModel
 from .turn_linear import HOLDS, held_inputs, straight_state, turn_state
+from .turn_linear import eigenvalues as turn_eigenvalues
 from .turn_linear import state_matrices as turn_state_matrices
 from .turn_modes import steady_turns, turn_branches, turn_modes_csv, turn_rows
 
@@ -30,8 +31,8 @@ __all__ = ["HOLDS", "MODES_COLUMNS", "STATES", "TYRES", "TurnModel", "TwoBodies"
            "critical_speeds", "frequency_and_damping", "held_inputs", "mode_branches",
            "modes_at", "modes_csv", "rigid_state_matrix", "state_matrices", "steady_turns",
            "steer_damping", "straight_state", "turn_branches", "turn_modes_csv", "turn_rows",
-           "turn_state", "turn_state_matrices", "tyre_state_matrix", "two_bodies",
-           "vehicle_tyres", "whipple_matrices"]
+           "turn_eigenvalues", "turn_state", "turn_state_matrices", "tyre_state_matrix",
+           "two_bodies", "vehicle_tyres", "whipple_matrices"]
 
 
 def modes_csv(vehicle, speeds_kmh, tyres="elastic", steer_damping_Nms=None) -> str:

@@ -28,6 +28,11 @@ the steer torque tau between the frames, and the steer damping. The longitudinal
 is the rolling constraint's; it is found from the wheel's spin balance and narrows the
 Magic Formula's peak as in the solver. Each side force lags its steady value:
 sigma F' = v_roll (F_ss(lambda, camber, N, S) - F), lambda the slip angle of the contact.
+
+Rigid tyres (`TurnModel.of(..., tyres="rigid")`, the knife-edge no-slip limit): each contact
+point's lateral velocity is zero instead, the side forces being the constraint's multipliers;
+the residual is then a DAE (its two last rows hold no x'), linearised as a pencil
+(turn_linear.eigenvalues).
 """
 
 from __future__ import annotations
@@ -41,6 +46,7 @@ from ...kernel.equilibrium import G
 from ...kernel.geometry import placement
 from ...kernel.tyre import magic_formula, pneumatic_trail
 
+TYRES = ("elastic", "rigid")
 STATE = ("phi", "delta", "u", "v", "r", "phi_dot", "delta_dot", "F_f", "F_r")
 GEOMETRY_STEP = 1e-4        # rad: central differences of the geometry in roll and steer
 _Z = np.array([0.0, 0.0, 1.0])
@@ -54,12 +60,16 @@ class TurnModel:
     sigma_f: float
     sigma_r: float
     c_delta: float
+    rigid: bool = False         # no lateral slip: the side forces are constraint forces
 
     @classmethod
-    def of(cls, vehicle, steer_damping_Nms=0.0):
+    def of(cls, vehicle, steer_damping_Nms=0.0, tyres="elastic"):
+        if tyres not in TYRES:
+            raise ValueError(f"tyres {tyres!r}: expected one of {', '.join(TYRES)}")
         p = vehicle.params
         return cls(kernel_constants(vehicle), float(p.get("sigma_f", p["r_f"])),
-                   float(p.get("sigma_r", p["r_r"])), float(steer_damping_Nms))
+                   float(p.get("sigma_r", p["r_r"])), float(steer_damping_Nms),
+                   rigid=tyres == "rigid")
 
 
 def _dot(a, b):
@@ -191,7 +201,7 @@ def generalised_forces(model, x, xdot, torques, loads=None):
                         + _dot(force, P_j) + _dot(M, Om[j] + spin_j[j][:, None] * a)
                         + T[w] * spin_j[j])
         # the longitudinal force from the spin balance: I_w spin' = T + S rho + M . a
-        tyre[w] = dict(lam=lam, camber=camber, v_roll=_dot(e, v_P),
+        tyre[w] = dict(lam=lam, camber=camber, v_roll=_dot(e, v_P), v_lat=_dot(e_lat, v_P),
                        S=(axial - T[w] - _dot(M, a)) / rho)
     axis = k["R_f"][:, :, 2]
     steer_rate = _dot(frames["f"][0] - frames["r"][0], axis)
@@ -214,7 +224,8 @@ def _loads(model, x, xdot, torques):
 
 
 def residual(model, x, xdot, torques, hold_speed=False):
-    """R(x, x') (n, 9): the two kinematic rows, Kane's five, the two tyre lags. With
+    """R(x, x') (n, 9): the two kinematic rows, Kane's five, the two tyre lags (with rigid
+    tyres the two contacts' lateral velocities, m/s). With
     `hold_speed` the rear wheel's torque is whatever keeps u' as given (x' of u is then 0 by
     the caller), so the u row is used to find it and returns 0. Also returns the loads and the
     rear torque used."""
@@ -233,6 +244,9 @@ def residual(model, x, xdot, torques, hold_speed=False):
     for row, w, load, sigma in ((7, "f", loads[0], model.sigma_f), (8, "r", loads[1],
                                                                      model.sigma_r)):
         t = tyre[w]
+        if model.rigid:
+            out[:, row] = t["v_lat"]
+            continue
         F_ss = magic_formula(-t["lam"], t["camber"], -load, t["S"], model.c[f"tyre_{w}"])[0]
         out[:, row] = sigma * xdot[:, row] - t["v_roll"] * (F_ss - x[:, row])
     return out, loads, torques[1]

@@ -11,10 +11,12 @@ the structure of straight running (solver/studies/stability/linear_tyres.py).
 from __future__ import annotations
 
 import numpy as np
+import scipy.linalg
 
 from .turn_dynamics import STATE, TurnModel, kane_at_loads, residual
 
 HOLDS = ("torque", "speed")
+INFINITE = 1e6       # 1/s: a root of the rigid-tyre pencil beyond this is one of its infinite ones
 STEP = 1e-4          # central-difference step, times each variable's scale (see variable_scales)
 
 
@@ -98,3 +100,27 @@ def state_matrices(model, x, torques, hold="torque"):
     keep = [i for i in range(9) if hold == "torque" or STATE[i] != "u"]
     A, E = A[:, keep][:, :, keep], E[:, keep][:, :, keep]
     return -np.linalg.solve(E, A), tuple(STATE[i] for i in keep)
+
+
+def eigenvalues(model, x, torques, hold="torque"):
+    """Eigenvalues (n, k) about each equilibrium row of x. Elastic tyres: those of
+    state_matrices (k = 9 with the torques held, 8 with the speed held). Rigid tyres: the
+    finite roots of det(A + s E) = 0; the side forces and the lateral and yaw speeds they fix
+    give the pencil's four infinite roots, so k = 5 (torques held) or 4 (speed held), the
+    states of the Whipple bicycle (roll, steer, their rates, and the speed when it is free)."""
+    if not model.rigid:
+        return np.stack([scipy.linalg.eigvals(S) for S in state_matrices(model, x, torques,
+                                                                            hold)[0]])
+    A, E = jacobians(model, x, torques, hold)
+    keep = [i for i in range(9) if hold == "torque" or STATE[i] != "u"]
+    A, E = A[:, keep][:, :, keep], E[:, keep][:, :, keep]
+    k = 5 if hold == "torque" else 4
+    out = np.empty((x.shape[0], k), complex)
+    for i, (a, e) in enumerate(zip(A, E, strict=True)):
+        with np.errstate(divide="ignore", invalid="ignore"):
+            roots = scipy.linalg.eigvals(a, -e)
+        finite = roots[np.isfinite(roots) & (np.abs(roots) < INFINITE)]
+        if finite.size != k:
+            raise ArithmeticError(f"rigid tyres: {finite.size} finite roots, expected {k}")
+        out[i] = finite
+    return out

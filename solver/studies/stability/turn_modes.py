@@ -35,15 +35,16 @@ RADIUS_ITERATIONS = 40
 TURN_MODE_ORDER = (*MODE_ORDER[:-1], "speed", "other")
 
 
-def steady_turns(vehicle, roll_deg, speeds_mps, phi10_deg):
+def steady_turns(vehicle, roll_deg, speeds_mps, phi10_deg, tyres="magic_formula"):
     """The solver's steady turns (flat States) at one roll and each speed: the radius is found
-    by the fixed point R <- R (V / V(R))^2 (V^2 is nearly proportional to R at a fixed roll)."""
+    by the fixed point R <- R (V / V(R))^2 (V^2 is nearly proportional to R at a fixed roll).
+    `tyres` is the solver's option ("rigid": no slip, for TurnModel.of(..., tyres="rigid"))."""
     V = np.asarray(speeds_mps, float)
     tan = np.tan(np.radians(roll_deg))
     radius = V**2 / (9.81 * tan)
     for _ in range(RADIUS_ITERATIONS):
         st = solve(vehicle, roll_deg=np.full(V.size, float(roll_deg)), radius_m=radius,
-                   phi10_deg=phi10_deg)
+                   phi10_deg=phi10_deg, tyres=tyres)
         got = st.fields["speed_mps"]
         ok = np.isfinite(got) & (got > 0)
         error = np.where(ok, np.abs(got / V - 1.0), 0.0)
