@@ -11,11 +11,13 @@ into two assemblies), the solver's steady turn with rigid tyres, and the turn dy
 solver/studies/stability/turn_dynamics.py with rigid tyres (no lateral slip: the side forces are
 constraint forces, the linearisation a pencil with 5 finite roots), torques held.
 
-Measured (9 turns, 5/15/30 deg x 4/6/8 m/s): steer within 2e-8 deg, steer torque within 2e-9
-N m of the reference, the dynamics' own held steer torque within 1.1e-8 N m, eigenvalues within
-2.7e-6 1/s (central differences of the geometry and of the residual, steps 1e-4). A 5 %
-change of any one parameter of the vehicle file moves the eigenvalues by at least 1.4e-3 1/s
-(I_xzf; most by 1e-2 to 0.4) and a 1 deg change of roll by 0.07 1/s.
+Measured (9 turns, 5/15/30 deg x 4/6/8 m/s): steer within 2e-8 deg, steer torque within 2e-9 N m
+of the reference, the dynamics' own held steer torque within 1.1e-8 N m, eigenvalues within
+2.7e-6 1/s (central differences of the geometry and of the residual, steps 1e-4). A 5 % change
+of any one of 19 parameters of the vehicle file (masses, inertias, geometry) moves the
+eigenvalues by at least 1.4e-3 1/s (I_xzf; most by 1e-2 to 0.4) and a 1 deg change of roll by
+0.07 1/s. The elastic model with stiff tyres tends to the same limit, its errors falling as 1/k
+with the stiffness factor k.
 """
 
 import importlib.util
@@ -27,7 +29,7 @@ import yaml
 
 from solver import load_vehicle
 from solver.studies import stability
-from solver.studies.stability import turn_dynamics
+from solver.studies.stability import turn_dynamics, turn_linear
 from solver.vehicle import vehicle_from_mapping
 
 pytestmark = pytest.mark.slow         # the derivation takes 10-30 s
@@ -155,6 +157,43 @@ def test_a_parameter_off_by_5_percent_is_caught(reference, key):
         steer, torque, want = reference[roll, 6.0]
         got = project(vehicle, roll, 6.0)
         assert nearest_gap(want, got[3]) > 50 * EIG_TOL, (key, roll)
+
+
+def nearest_split(want, got):
+    """(the got eigenvalue nearest each wanted one, in order; the rest)."""
+    rest, picked = list(got), []
+    for w in want:
+        picked.append(rest.pop(int(np.argmin(np.abs(np.array(rest) - w)))))
+    return np.array(picked), np.array(rest)
+
+
+@pytest.mark.parametrize("roll, speed", [(15.0, 6.0), (5.0, 8.0)])
+def test_stiff_elastic_tyres_tend_to_the_reference(bike, reference, monkeypatch, roll, speed):
+    """The limit from the model the CLI uses: Magic-Formula tyres whose cornering stiffness is
+    k times the default (C_lambda_scale, camber stiffness kept, so the camber's slip shift
+    falls as 1/k too) with the default relaxation length. The slips, the steady steer's error
+    and the slow modes' errors fall as 1/k; the four other roots are the tyres' fast
+    oscillations. Beyond k of about 100 the residual's default relative difference step (1e-4)
+    is too coarse for the stiff force law (the error grows again, 2.3 1/s at k = 1000), so the
+    step is 1e-6 here. Measured at 15 deg, 6 m/s (k = 30, 300): steer 4.8e-2, 4.8e-3 deg;
+    eigenvalues 2.2e-2, 2.2e-3 1/s; at 5 deg, 8 m/s: 1.5e-2, 1.5e-3 deg; 5.9e-2, 5.9e-3 1/s."""
+    monkeypatch.setattr(turn_linear, "STEP", 1e-6)
+    steer, _, want = reference[roll, speed]
+    steer_err, eig_err = [], []
+    for k in (30.0, 300.0):
+        vehicle = bike.with_params(C_lambda_scale_f=k, C_lambda_scale_r=k)
+        st = stability.steady_turns(vehicle, roll, np.array([speed]), 90.0)
+        assert st.fields["valid"].all()
+        model = stability.TurnModel.of(vehicle)
+        x = stability.turn_state(st)
+        values = stability.turn_eigenvalues(model, x, stability.held_inputs(model, x))[0]
+        slow, fast = nearest_split(want, values)
+        assert np.abs(fast).min() > 5 * np.abs(want).max()          # the tyres' own modes
+        steer_err.append(abs(st.fields["steer_deg"][0] - np.degrees(steer)))
+        eig_err.append(np.abs(slow - want).max())
+    assert 8 < steer_err[0] / steer_err[1] < 12, steer_err
+    assert 6 < eig_err[0] / eig_err[1] < 14, eig_err
+    assert eig_err[1] < 1e-2 and steer_err[1] < 1e-2
 
 
 def test_rigid_tyres_are_an_equilibrium_without_slip(bike):

@@ -5,8 +5,8 @@ independent nonlinear equations of motion, which find the solver's steer torque,
 drive force themselves; (2) at zero roll, on knife-edge tyres without the tyre moments the
 straight-running model leaves out, the numerical linearisation equals the hand-linearised
 model of part 2, and free rolling adds one exact zero; (3) a small roll is close to straight
-running; (4) the Jacobian does not depend on the difference step. No sympy reference of the
-Whipple bicycle in a steady turn is here (docs/MODEL.md §14.6 says so)."""
+running; (4) the Jacobian does not depend on the difference step. The Whipple bicycle in a
+steady turn against an independent sympy reference: tests/test_stability_knife_edge.py."""
 
 import csv
 import io
