@@ -76,6 +76,9 @@ def reference(whipple, ref_module):
             phi = np.radians(roll)
             guess = np.arctan(ref_module.W * 9.81 * np.tan(phi) / V**2) / np.cos(ref_module.LAM)
             steer, torque, x, _ = whipple.steady_turn(phi, V, guess)
+            # solved for the roll and steer rows only: a free-rolling turn needs no drive, so
+            # the rear wheel's acceleration vanishes by itself
+            assert np.abs(whipple.rates(x, torque)).max() < 1e-10
             out[roll, V] = steer, torque, whipple.eigenvalues(x, torque)
     return out
 
@@ -112,6 +115,14 @@ def test_reference_upright_is_table_2(whipple, ref_module, speed):
     weave, capsize, castering = TABLE_2[speed]
     want = [complex(*weave), complex(weave[0], -weave[1]), capsize, castering, 0.0]
     assert nearest_gap(want, whipple.eigenvalues(x, 0.0)) < 1e-7
+
+
+def test_reference_state_matrix_does_not_depend_on_the_step(whipple):
+    phi = np.radians(30.0)
+    steer, torque, x, _ = whipple.steady_turn(phi, 6.0, 0.15)
+    values = whipple.eigenvalues(x, torque)
+    coarse = np.linalg.eigvals(whipple.state_matrix(x, torque, h=1e-5))
+    assert nearest_gap(values, coarse) < 1e-7
 
 
 def test_reference_yaw_drops_out(whipple):
