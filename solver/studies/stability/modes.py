@@ -115,9 +115,15 @@ def _fine_grid(speeds):
 def track(matrices):
     """Eigenvalues (n, k) and eigenvectors (n, k, k) along a grid of state matrices, each
     column one branch followed by least-distance assignment to its extrapolation."""
+    return follow(scipy.linalg.eig(A) for A in matrices)
+
+
+def follow(pairs):
+    """(eigenvalues (n, k), eigenvectors (n, m, k)) from (values (k,), vectors (m, k)) per grid
+    point, the columns reordered so each is one branch (least-distance assignment to its
+    linear extrapolation)."""
     values, vectors = [], []
-    for k, A in enumerate(matrices):
-        lam, vec = scipy.linalg.eig(A)
+    for k, (lam, vec) in enumerate(pairs):
         if k:
             prev = values[-1]
             guess = 2 * prev - values[-2] if k > 1 else prev

@@ -108,19 +108,26 @@ def eigenvalues(model, x, torques, hold="torque"):
     finite roots of det(A + s E) = 0; the side forces and the lateral and yaw speeds they fix
     give the pencil's four infinite roots, so k = 5 (torques held) or 4 (speed held), the
     states of the Whipple bicycle (roll, steer, their rates, and the speed when it is free)."""
+    return eigenpairs(model, x, torques, hold)[0]
+
+
+def eigenpairs(model, x, torques, hold="torque"):
+    """(eigenvalues (n, k), right eigenvectors (n, m, k) over the m variables of x kept, as
+    named by state_matrices), k as in eigenvalues()."""
     if not model.rigid:
-        return np.stack([scipy.linalg.eigvals(S) for S in state_matrices(model, x, torques,
-                                                                            hold)[0]])
+        pairs = [scipy.linalg.eig(S) for S in state_matrices(model, x, torques, hold)[0]]
+        return np.stack([p[0] for p in pairs]), np.stack([p[1] for p in pairs])
     A, E = jacobians(model, x, torques, hold)
     keep = [i for i in range(9) if hold == "torque" or STATE[i] != "u"]
     A, E = A[:, keep][:, :, keep], E[:, keep][:, :, keep]
     k = 5 if hold == "torque" else 4
-    out = np.empty((x.shape[0], k), complex)
+    values = np.empty((x.shape[0], k), complex)
+    vectors = np.empty((x.shape[0], len(keep), k), complex)
     for i, (a, e) in enumerate(zip(A, E, strict=True)):
         with np.errstate(divide="ignore", invalid="ignore"):
-            roots = scipy.linalg.eigvals(a, -e)
-        finite = roots[np.isfinite(roots) & (np.abs(roots) < INFINITE)]
-        if finite.size != k:
-            raise ArithmeticError(f"rigid tyres: {finite.size} finite roots, expected {k}")
-        out[i] = finite
-    return out
+            roots, vec = scipy.linalg.eig(a, -e)
+        finite = np.isfinite(roots) & (np.abs(roots) < INFINITE)
+        if finite.sum() != k:
+            raise ArithmeticError(f"rigid tyres: {finite.sum()} finite roots, expected {k}")
+        values[i], vectors[i] = roots[finite], vec[:, finite]
+    return values, vectors
