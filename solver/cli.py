@@ -127,12 +127,13 @@ def build_parser():
                        help="speeds (km/h), start:stop:step or one value")
     modes.add_argument("--roll", type=_number("--roll", **ROLL), default=0.0,
                        help="roll angle (deg): 0 straight running, > 0 the steady turn at "
-                            "that roll (elastic tyres)")
+                            "that roll")
     modes.add_argument("--hold", choices=("torque", "speed"), default="torque",
                        help="in a turn: torque, the steer and drive torques held, speed free "
                             "(free rolling); speed, the drive holds the speed")
     modes.add_argument("--tyres", choices=("elastic", "rigid"), default="elastic",
-                       help="elastic: side forces lag over the relaxation length; rigid: no slip")
+                       help="elastic: side forces lag over the relaxation length; rigid: no "
+                            "slip, knife-edge wheels (the Whipple bicycle)")
     modes.add_argument("--steer-damping", type=_number("--steer-damping", 0),
                        help="steer damping (N m s/rad); default the vehicle's c_delta")
     return parser
@@ -143,21 +144,22 @@ def _modes(args, vehicle):
     if args.roll < 0:
         raise InputError(f"modes: --roll {args.roll:g}: expected a roll >= 0 (the model "
                          "describes right turns)")
-    if args.roll > 0 and args.tyres != "elastic":
-        raise InputError(f"modes: --roll {args.roll:g} with --tyres {args.tyres}: steady-turn "
-                         "modes are built for elastic tyres only; expected --tyres elastic")
     if args.roll > 0 and _has_air(vehicle):
         raise InputError(f"modes: --roll {args.roll:g}: steady-turn modes of a vehicle with "
                          "air (CxA, CzA) are not built; expected a vehicle without them")
     if args.tyres == "elastic" and args.speed.min() <= 0:
         raise InputError(f"modes: --speed {args.speed.min():g}: expected speeds > 0 km/h with "
                          "--tyres elastic (a side force builds up over a rolled distance)")
+    if args.roll > 0 and args.speed.min() <= 0:
+        raise InputError(f"modes: --roll {args.roll:g} with --speed {args.speed.min():g}: "
+                         "expected speeds > 0 km/h in a steady turn")
     if args.roll == 0:
         print(modes_csv(vehicle, args.speed, tyres=args.tyres,
                         steer_damping_Nms=args.steer_damping), end="")
         return
     text, warning = turn_modes_csv(vehicle, args.speed, args.roll, hold=args.hold,
-                                   steer_damping_Nms=steer_damping(vehicle, args.steer_damping))
+                                   steer_damping_Nms=steer_damping(vehicle, args.steer_damping),
+                                   tyres=args.tyres)
     if warning:
         print(f"warning: {warning}", file=sys.stderr)
     print(text, end="")

@@ -38,7 +38,6 @@ def test_rigid_tyres_give_the_benchmark(capsys):
 
 
 @pytest.mark.parametrize("argv, message", [
-    (["--roll", "5", "--tyres", "rigid"], "built for elastic tyres only"),
     (["--speed", "0:20:10"], "--speed 0: expected speeds > 0 km/h with --tyres elastic"),
     (["--tyres", "soft"], "invalid choice: 'soft'"),
 ])

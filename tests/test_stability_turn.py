@@ -172,7 +172,6 @@ def test_cli_invalid_turns_are_marked_not_numbered(capsys):
 
 
 @pytest.mark.parametrize("argv, message", [
-    (["--roll", "5", "--tyres", "rigid"], "built for elastic tyres only"),
     (["--roll=-5"], "expected a roll >= 0"),
     (["--roll", "5", "--hold", "brake"], "invalid choice: 'brake'"),
 ])

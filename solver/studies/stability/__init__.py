@@ -25,10 +25,11 @@ from .turn_dynamics import TurnModel
 from .turn_linear import HOLDS, held_inputs, straight_state, turn_state
 from .turn_linear import eigenvalues as turn_eigenvalues
 from .turn_linear import state_matrices as turn_state_matrices
-from .turn_modes import steady_turns, turn_branches, turn_modes_csv, turn_rows
+from .turn_modes import knife_edge, steady_turns, turn_branches, turn_modes_csv, turn_rows
 
 __all__ = ["HOLDS", "MODES_COLUMNS", "STATES", "TYRES", "TurnModel", "TwoBodies", "Tyres",
-           "critical_speeds", "frequency_and_damping", "held_inputs", "mode_branches",
+           "critical_speeds", "frequency_and_damping", "held_inputs", "knife_edge",
+           "mode_branches",
            "modes_at", "modes_csv", "rigid_state_matrix", "state_matrices", "steady_turns",
            "steer_damping", "straight_state", "turn_branches", "turn_modes_csv", "turn_rows",
            "turn_eigenvalues", "turn_state", "turn_state_matrices", "tyre_state_matrix",

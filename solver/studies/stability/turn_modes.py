@@ -1,7 +1,10 @@
 """Modes of the steady turn against speed at one roll angle (issue 26 part 3, docs/MODEL.md
 §14.6): the solver's steady turns at that roll and each speed, linearised numerically
 (solver/studies/stability/turn_linear.py), followed along speed and named as in straight
-running (solver/studies/stability/modes.py), with one more name: `speed`.
+running (solver/studies/stability/modes.py), with one more name: `speed`. With `tyres="rigid"`
+the turn is the no-slip one of the vehicle's knife edge (knife_edge: the Whipple bicycle of
+straight running with rigid tyres), its modes the finite roots of the pencil, named weave,
+capsize, castering and speed.
 
 With the torques held (free rolling) the speed is a state. In the conservative limit (no slip,
 no rolling resistance) the steady turns at a fixed steer torque form a one-parameter family and
@@ -22,12 +25,13 @@ from .modes import (
     MODE_ORDER,
     MODES_COLUMNS,
     REFERENCE_SPEED_MPS,
+    TYRES,
+    follow,
     frequency_and_damping,
     name_branches,
-    track,
 )
-from .turn_dynamics import TurnModel
-from .turn_linear import HOLDS, held_inputs, state_matrices, turn_state, variable_scales
+from .turn_dynamics import STATE, TurnModel
+from .turn_linear import HOLDS, eigenpairs, held_inputs, turn_state, variable_scales
 
 TURN_STEP_MPS = 0.25        # the tracking grid: eigenvalues move little over 0.9 km/h
 RADIUS_TOL = 1e-10          # relative speed error of the radius search
@@ -63,51 +67,74 @@ def _grid(speeds, top):
     return np.concatenate(pieces)
 
 
-def turn_branches(vehicle, roll_deg, speeds_mps, hold="torque", steer_damping_Nms=0.0):
+def knife_edge(vehicle):
+    """The vehicle as the Whipple bicycle of straight running with rigid tyres (§14.2): knife-edge
+    wheels (rho = r) and none of the tyre moments, trails or rolling resistance it leaves out,
+    so the no-slip turn tends to that model as the roll vanishes."""
+    p = vehicle.params
+    return vehicle.with_params(rho_f=p["r_f"], rho_r=p["r_r"], **dict.fromkeys(KNIFE_EDGE_ZERO,
+                                                                              0.0))
+
+
+KNIFE_EDGE_ZERO = ("t0_f", "t0_r", "M1_f", "M1_r", "f_w_f", "f_w_r", "mu_f")
+
+
+def turn_branches(vehicle, roll_deg, speeds_mps, hold="torque", steer_damping_Nms=0.0,
+                  tyres="elastic"):
     """(grid speeds, valid, invalid reasons, eigenvalues (n, k) by branch, names (k,)) at
-    one roll > 0; eigenvalues of invalid states are NaN."""
+    one roll > 0; eigenvalues of invalid states are NaN. `tyres="rigid"`: the no-slip turn of
+    the vehicle's knife_edge() (the solver's rigid tyres, TurnModel.of(..., tyres="rigid"), the
+    pencil's finite roots, k = 5 or 4), named as straight running with rigid tyres."""
     if hold not in HOLDS:
         raise InputError(f"hold {hold!r}: expected one of {', '.join(HOLDS)}")
+    if tyres not in TYRES:
+        raise InputError(f"tyres {tyres!r}: expected one of {', '.join(TYRES)}")
     if not roll_deg > 0:
         raise InputError(f"roll {roll_deg:g} deg: expected a roll > 0 (a right turn; 0 is "
                          "straight running)")
-    f10 = phi10(vehicle)
+    rigid = tyres == "rigid"
+    if rigid:
+        vehicle = knife_edge(vehicle)
+    solver_tyres = "rigid" if rigid else "magic_formula"
+    f10 = phi10(vehicle, tyres=solver_tyres)
     asked = np.atleast_1d(np.asarray(speeds_mps, float))
     grid = _grid(asked, max(REFERENCE_SPEED_MPS, asked.max()))
-    st = steady_turns(vehicle, roll_deg, grid, f10)
+    st = steady_turns(vehicle, roll_deg, grid, f10, tyres=solver_tyres)
     reason = np.array(st.fields["invalid_reason"], dtype=object)
     if roll_deg > f10 + 1e-9:
         reason[reason == ""] = f"beyond_phi10({f10:.4g}deg)"
     valid = reason == ""
-    k = 9 if hold == "torque" else 8
+    k = (9 if hold == "torque" else 8) - (4 if rigid else 0)
     values = np.full((grid.size, k), np.nan, complex)
     names = np.array(["other"] * k, dtype=object)
     if not valid.any():
         return grid, valid, reason, values, names
-    model = TurnModel.of(vehicle, steer_damping_Nms)
+    model = TurnModel.of(vehicle, steer_damping_Nms, tyres=tyres)
     x = turn_state(st)[valid]
-    S, state_names = state_matrices(model, x, held_inputs(model, x), hold)
-    lam, vec = track(S)
+    state_names = tuple(n for n in STATE if hold == "torque" or n != "u")
+    lam, vec = follow(zip(*eigenpairs(model, x, held_inputs(model, x), hold), strict=True))
     values[valid] = lam
     ref_vec = vec[-1]
     keep = np.arange(k)
     if hold == "torque":
-        scaled = np.abs(ref_vec) / variable_scales(x[-1:], model)[0][:, None]
+        scale = variable_scales(x[-1:], model)[0][[STATE.index(n) for n in state_names]]
+        scaled = np.abs(ref_vec) / scale[:, None]
         share = scaled[state_names.index("u")] / scaled.sum(axis=0)
         real = np.abs(lam[-1].imag) <= 1e-9 * np.maximum(1.0, np.abs(lam[-1]))
         speed = int(np.argmax(np.where(real, share, -1.0)))
         names[speed] = "speed"
         keep = keep[keep != speed]
-    names[keep] = name_branches(lam[-1][keep], ref_vec[:, keep], (0, 1), rigid=False)
+    names[keep] = name_branches(lam[-1][keep], ref_vec[:, keep], (0, 1), rigid=rigid)
     return grid, valid, reason, values, names
 
 
-def turn_rows(vehicle, roll_deg, speeds_kmh, hold="torque", steer_damping_Nms=0.0):
+def turn_rows(vehicle, roll_deg, speeds_kmh, hold="torque", steer_damping_Nms=0.0,
+              tyres="elastic"):
     """[(speed km/h, name, eigenvalue or None, invalid reason)] at the asked speeds, ordered
     as in straight running; an invalid state gives one row named `invalid`, no number."""
     speeds_kmh = np.unique(np.asarray(speeds_kmh, float))
     grid, valid, reason, values, names = turn_branches(vehicle, roll_deg, speeds_kmh / 3.6,
-                                                       hold, steer_damping_Nms)
+                                                       hold, steer_damping_Nms, tyres)
     rows = []
     for kmh in speeds_kmh:
         i = int(np.argmin(np.abs(grid - kmh / 3.6)))
@@ -121,10 +148,11 @@ def turn_rows(vehicle, roll_deg, speeds_kmh, hold="torque", steer_damping_Nms=0.
     return rows
 
 
-def turn_modes_csv(vehicle, speeds_kmh, roll_deg, hold="torque", steer_damping_Nms=0.0):
+def turn_modes_csv(vehicle, speeds_kmh, roll_deg, hold="torque", steer_damping_Nms=0.0,
+                   tyres="elastic"):
     """(CSV text of MODES_COLUMNS rows at one roll, warning or None): an invalid state is one
     row named `invalid` with empty numbers, and the warning says how many and why."""
-    rows = turn_rows(vehicle, roll_deg, speeds_kmh, hold, steer_damping_Nms)
+    rows = turn_rows(vehicle, roll_deg, speeds_kmh, hold, steer_damping_Nms, tyres)
     lines = [",".join(MODES_COLUMNS)]
     bad = {}
     for kmh, name, value, why in rows:
