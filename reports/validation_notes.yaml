@@ -30,9 +30,10 @@ causes:
   - source: Table 5-9
     quantity: roll_*
   text: >-
-    Roll convention: the thesis's I' range starts at negative roll (−10°), which only makes sense with
-    roll measured from the vertical; following Fig. 5-17 of the thesis we measure roll from the road normal, so our
-    roll ranges on a banked road are offset by the bank angle.
+    Roll convention: following Fig. 5-17 of the thesis we measure roll on a banked road from the road
+    normal; from the vertical every roll would be larger by the bank angle. Which convention the thesis's
+    table uses is computed row by row under "Settled by computation" below; the lower ends sit on the
+    region boundaries, the δ0 and τ0 lines of the flat road.
 - cause: 'The δ0 line lies lower: the front/rear slip balance'
   match:
   - source: Table 4-[46]
@@ -96,19 +97,15 @@ causes:
     and lateral-force parts nearly cancel), so a few millimetres of placement or a 1–2 N m part moves
     the line; with thesis geometry and printed equations it disappears altogether (model-options section).
     Region I ends at the τ0 line, so its upper speed and roll follow it.
-  open: >-
-    The upper roll ends of the regions (our φ10 at large radius against the thesis's 20–24°) have not
-    been compared one by one.
+    The upper roll ends are compared one by one under "Settled by computation" below.
 - cause: Banked-road regions inherit the flat road's questions
   match:
   - source: Table 5-9
   text: >-
     The banked-road regions inherit the flat road's low δ0 line and the position of its τ0 line (see the
-    items above); on top, our roll is measured from the road normal (as Fig. 5-17 of the thesis defines it), Table 5-9's apparently
-    from the vertical, which offsets the roll ranges by the bank angle, and the signs 'mixed' on the δ0
-    and ξ1 lines and in I′ mean the torque changes sign along them here.
-  open: >-
-    Whether these causes account for each row of Table 5-9 has not been worked out row by row.
+    items above); the signs 'mixed' on the δ0 and ξ1 lines and in I′ mean the torque changes sign along
+    them here. Each roll end is compared under both roll conventions under "Settled by computation"
+    below.
 - cause: 'Torque direction: a mean over the whole map'
   match:
   - quantity: torque
@@ -135,10 +132,8 @@ causes:
     balance or the torque only slightly (r_r, r_f, m_f, lean) move the δ0 (ξ∞) line by a fraction of a
     km/h and the τ0 line by about 1 km/h, so the verdict can flip on the smallest difference between our
     tyre data and the thesis's.
-  open: >-
-    For the wheelbase (Table 4-7) every direction is opposite to the thesis's, unexplained: the
-    thesis's p study also gives φ10 21 / 29.2°, where the D0 typo of its program explains most of
-    the change (see the φ10 cause).
+    For the wheelbase (Table 4-7) every direction is opposite to the thesis's; each disagreeing line
+    direction is computed again under the thesis's own program under "Settled by computation" below.
 - cause: 'Sideways lean: a different rider model'
   match:
   - quantity: phi10

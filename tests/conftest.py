@@ -60,7 +60,8 @@ def pytest_configure(config):
 # The files that take longest, longest first (seconds of one worker, measured with
 # --durations on a 2-core machine): started late, one of them is the end of the run with the
 # other worker idle.
-LONG_FILES = ("test_report_many.py",           # 30 vehicles through the pipeline, ~120 s
+LONG_FILES = ("test_default_report.py",        # the default config through the pipeline, ~300 s
+              "test_report_many.py",           # 30 vehicles through the pipeline, ~120 s
               "test_measurement_pipeline.py",  # ~65 s (after the shared tiny report)
               "test_report_e2e.py",            # ~55 s
               "test_report_options_e2e.py",    # ~45 s

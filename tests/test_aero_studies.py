@@ -36,10 +36,24 @@ def _plan(edit=None):
 def test_plan_has_both_studies_with_schema_defaults():
     q = _plan().quasi_steady
     assert q["aero"]["air"] == CONFIG["aero"]["air"]
-    assert q["aero"]["air_density_kg_m3"] == 1.2 and q["aero"]["check"] == {"speed_kmh": 80,
-                                                                              "radius_m": 50}
+    assert q["aero"]["air_density_kg_m3"] == 1.2 and q["aero"]["check"] == {"speed_kmh": 60,
+                                                                              "radius_m": 100}
     assert q["accel"]["radius_m"] == 50.0 and q["accel"]["report_accel_mps2"] == [-3, 0, 1.5]
     assert q["accel"]["accel_mps2"][0] == -4.0 and q["accel"]["accel_mps2"][-1] == 2.0
+
+
+def test_the_default_check_state_is_valid_with_and_without_air():
+    """The state the chapter reports in full (issue 24: never a torque for an invalid state;
+    the old R 50 m, 80 km/h was beyond the slip limit): valid for the default base vehicle."""
+    from solver import load_vehicle, solve
+    from solver.vehicle import vehicle_from_mapping
+
+    q = _plan().quasi_steady["aero"]
+    vehicle = load_vehicle(q["vehicle_file"])
+    with_air = vehicle_from_mapping({**vehicle.params, **q["air"]})
+    for v in (vehicle, with_air):
+        state = solve(v, speed_kmh=q["check"]["speed_kmh"], radius_m=q["check"]["radius_m"])
+        assert bool(state.fields["valid"][0]), state.fields["invalid_reason"][0]
 
 
 def test_disabled_or_absent_blocks_plan_nothing():

@@ -14,6 +14,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import report_checks
 from test_report_fixtures import CHAPTERS, EVIL_NAME, make_figures, render
 
 pytest_plugins = ["test_report_fixtures"]  # the shared `synth` fixture
@@ -228,41 +229,51 @@ def test_a_run_with_only_the_vehicle_comparison_renders(synth, tmp_path):
     assert "No model-option variants in this run" in h
 
 
-def _dashboard_cells(html):
-    """{(row label, column title): the cell's first line} of Table 5.1 as rendered."""
-    table = html.split('id="tab-dashboard"')[1].split("</table>")[0]
-    heads = [re.sub(r"<[^>]+>", "", h).strip()
-             for h in re.findall(r"<th>(.*?)(?:<br>|</th>)", table.split("</thead>")[0])][1:]
-    cells = {}
-    for row in re.findall(r"<tr><th>(.*?)</th>(.*?)</tr>", table.split("<tbody>")[1], re.S):
-        label = htmlmod.unescape(re.sub(r"<[^>]+>", "", row[0])).strip()
-        values = re.findall(r'<td class="n">(.*?)</td>', row[1], re.S)
-        for head, value in zip(heads, values, strict=True):
-            cells[(label, head)] = htmlmod.unescape(re.split(r"<br>", value)[0]).strip()
-    return heads, cells
-
-
 def test_no_number_is_printed_for_an_invalid_state(synth):
     """Table 5.1 against results/tables/metrics.csv: every metric whose state is invalid (the
     synthetic data leave every seventh without one) prints "–", every valid one a number."""
-    from lib.report.metrics_table import metric_table_index
-
-    with open(synth["results"] / "tables" / "metrics.csv", newline="") as f:
-        index = metric_table_index(list(csv.DictReader(f)))
     from test_report_fixtures import make_plan
 
+    with open(synth["results"] / "tables" / "metrics.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
     plan = make_plan(synth["results"], synth["cfg"])
-    heads, cells = _dashboard_cells(synth["html"])
-    titles = {m["title"]: m["name"] for m in plan["dashboard_metrics"]}
-    labels = {htmlmod.unescape(v): k for k, v in plan["labels"].items()}
-    checked = invalid = 0
-    for (label, head), text in cells.items():
-        vid = labels[label.rstrip("≈").strip()]
-        metric = index[(vid, titles[head])]
-        if metric["value"] is None:
-            assert text == "–", (label, head, text)
-            invalid += 1
-        else:
-            assert re.fullmatch(r"-?[0-9]+(\.[0-9]+)?", text), (label, head, text)
-        checked += 1
+    heads, cells = report_checks.dashboard_cells(synth["html"])
+    checked, invalid, wrong = report_checks.dashboard_against_states(synth["html"], rows, plan)
+    assert wrong == []
     assert checked == len(heads) * len({k[0] for k in cells}) and invalid > 0
+    # page one's ranking: the same metrics, with rank marks
+    checked, _, wrong = report_checks.dashboard_against_states(synth["html"], rows, plan,
+                                                               "tab-ranking")
+    assert checked > 0 and wrong == []
+
+
+def test_the_invalid_value_scan_finds_a_number_planted_in_an_invalid_cell(synth):
+    """The negative test of the scan: the rendered table with one '–' replaced by a number."""
+    from test_report_fixtures import make_plan
+
+    with open(synth["results"] / "tables" / "metrics.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    plan = make_plan(synth["results"], synth["cfg"])
+    table = synth["html"].split('id="tab-dashboard"')[1].split("</table>")[0]
+    broken_table = table.replace('<td class="n">–', '<td class="n">1.23', 1)
+    assert broken_table != table
+    broken = synth["html"].replace(table, broken_table)
+    wrong = report_checks.dashboard_against_states(broken, rows, plan)[2]
+    assert [w[2:] for w in wrong] == [("1.23", "a number for an invalid state")]
+
+
+def test_the_rendered_report_prints_nothing_unchecked(synth):
+    assert report_checks.unchecked_text(synth["html"]) == []
+    planted = synth["html"].replace("</body>", "<p>TODO: check this</p></body>")
+    assert len(report_checks.unchecked_text(planted)) == 1
+
+
+def test_the_body_names_no_repository_file(synth):
+    assert report_checks.repository_names(synth["html"]) == []
+    # the reproducibility appendix may name them; the body may not
+    html = synth["html"]
+    assert "results/tables/" in html.split('id="app-repro"')[1]
+    planted = html.replace('id="app-repro"', 'id="x"><p>see results/tables/regions_a.csv</p><h2 '
+                           'id="app-repro"', 1)
+    found = report_checks.repository_names(planted)
+    assert len(found) == 1 and "results/tables/regions_a.csv" in found[0]

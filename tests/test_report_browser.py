@@ -92,17 +92,3 @@ def test_synthetic_report_in_chromium(synth):
     assert_report_ok(r)
     assert len(r["images"]) == synth["stats"]["figures"]
     assert_answer_figures_decoded(r)
-
-
-def test_built_report_in_chromium():
-    built = REPO / "reports" / "report.html"
-    if not built.exists() or "Steady cornering of motorcycles" not in built.read_text("utf-8"):
-        pytest.skip("reports/report.html not built (make report)")
-    r = check_in_browser(built, REPO / "results" / "report-screenshot.png")
-    # the default config also runs the sensitivity and placement studies (issue 9) and the air
-    # and acceleration studies (issue 14): their chapters follow the validation chapter
-    at = CHAPTERS.index("Validation") + 1
-    assert_report_ok(r, CHAPTERS[:at] + ["Which parameters matter", "Beyond the thesis",
-                                         "What to change", "Stability"] + CHAPTERS[at:])
-    assert_answer_figures_decoded(r)
-

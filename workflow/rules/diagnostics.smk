@@ -12,6 +12,7 @@ rule reproduction_table:
     params:
         reproduction=config.get("reproduction", {}),
         variants=REPRODUCTION,
+        line_radii=config["line_radii_m"],
     conda:
         ENV
     log:

@@ -531,8 +531,10 @@ properties:
       check:
         type: object
         additionalProperties: false
-        description: the one state reported in full, {speed_kmh, radius_m}
-        default: {speed_kmh: 80, radius_m: 50}
+        description: "the one state reported in full, {speed_kmh, radius_m}; the default (0.28 g)
+          is inside every tabled vehicle's envelope with and without air (an invalid state is
+          reported as such, never given a torque)"
+        default: {speed_kmh: 60, radius_m: 100}
         properties:
           speed_kmh: {$ref: "#/definitions/positive"}
           radius_m: {$ref: "#/definitions/positive"}

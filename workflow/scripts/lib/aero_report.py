@@ -20,7 +20,8 @@ PART_NAMES = {
 def aero_part(summary, embed) -> dict:
     check = summary["check"]
     rows = [{"case": name, "phi10": summary["phi10_deg"][name], "roll": check[name]["roll_deg"],
-             "torque": check[name]["steering_torque"], "valid": check[name]["valid"],
+             "torque": check[name]["steering_torque"] if check[name]["valid"] else None,
+             "valid": check[name]["valid"],
              "reason": check[name]["invalid_reason"], "drag": check[name]["drag_N"],
              "lift": check[name]["lift_N"], "N_f": check[name]["N_f"],
              "N_r": check[name]["N_r"], "S_r": check[name]["S_r"]}
@@ -43,7 +44,8 @@ def accel_part(summary, embed) -> dict:
             for a in accels:
                 at = s["at"][a]
                 value = at["steering_torque"] if p == "steering_torque" else at["parts"][p]
-                cells.append({"value": value, "valid": at["valid"]})
+                # an invalid state's numbers never reach the page ("–")
+                cells.append({"value": value if at["valid"] else None, "valid": at["valid"]})
         rows.append({"part": PART_NAMES.get(p, "τ"), "total": p == "steering_torque",
                      "cells": cells})
     most = summary["most_changing_part"]

@@ -381,17 +381,33 @@ class Context:
                           "speed_prog": rd.num(r.get("speed_thesis_program_kmh"))})
         meta = (read_json(self.tables["reproduction"].with_suffix(".meta.json"))
                 if "reproduction" in self.tables else {})
+        settled = self.settled()
+        from .settled import open_questions
+
         limits = self.table("limits")
         return {"calibration": self.calibration(), "q_placement": self.q_placement(),
                 "rows": rows, "counts": counts, "n_flag": sum(r["flag"] for r in rows),
                 "tolerance": TOLERANCE, "explanations": list(groups.values()),
                 "repro": repro, "repro_n0": rd.num(meta.get("N0_thesis_program_N")),
+                "settled": settled, "settled_open": open_questions(settled),
                 "repro_check": (meta.get("calibration") or {}).get("speed_check") or {},
                 "options": options, "options_diff_img": self.study_figure("options_diff"),
                 "options_lines_img": self.study_figure("options_lines"),
                 "parity_img": self.study_figure("validation_parity"),
                 "matrix_img": self.study_figure("validation_matrix"),
                 "limits": limits, "limit_cols": list(limits[0].keys()) if limits else []}
+
+    def settled(self) -> dict:
+        """The three validation questions settled by computation (lib/report/settled.py)."""
+        from . import settled
+
+        base_of = {v["id"]: v["vehicle"] for v in self.manifest}
+        bank_of = {v["id"]: float(v.get("bank_deg") or 0.0) for v in self.manifest}
+        return {"lines": settled.program_line_directions(
+                    self.validation_rows, self.table("reproduction"), base_of,
+                    self.plan["line_radii_m"]),
+                "bank": settled.bank_roll_conventions(self.validation_rows, bank_of),
+                "upper": settled.upper_roll_ends(self.validation_rows)}
 
     def calibration(self) -> dict | None:
         """results/tables/calibration.csv: N0 under each printed calibration target and the
