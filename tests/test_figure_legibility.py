@@ -301,6 +301,35 @@ def test_every_figure_is_legible_on_a4(name, synthetic):
         "\n".join(problems)
 
 
+def _dense_map(m):
+    """A steep map (the default run's Choinori and banked Grand King near small radii): the
+    steering angle and torque change fast with speed, so their contour lines crowd together
+    and labels placed on every other line overlap."""
+    R = np.broadcast_to(m.radius_m, m["speed_kmh"].shape)
+    V = np.asarray(m["speed_kmh"], float)
+    vc = 45 + 0.05 * R
+    steer = np.degrees(6.0 / R) * (1 - (V / vc) ** 2)
+    with np.errstate(divide="ignore"):
+        xi = np.where(steer != 0, 1.0 / (1 - (V / vc) ** 2), np.inf)
+    tau = 0.02 * (V**2 - (20 + 0.05 * R) ** 2) / (1 + R / 60)
+    return m.with_fields(steer_deg=steer, steering_torque=tau, steering_ratio=xi)
+
+
+def test_crowded_contour_labels_are_thinned(synthetic):
+    """Where contour lines crowd, the maps keep only the labels that collide with no other text
+    (rv_plane.label_contours), and still label every panel's lines."""
+    from lib.report import data as rd
+    from lib.report import rv_plane
+
+    results, plan = synthetic
+    rv_plane.configure(plan)
+    fig = rv_plane.maps_figure(_dense_map(rd.load_map(results, "grand_king")), "steep map")
+    kept = [len([t for t in ax.texts if t.get_visible()]) for ax in fig.axes
+            if ax.get_label() != "<colorbar>"]
+    assert all(n >= 2 for n in kept), kept
+    assert _problems(fig) == []
+
+
 @pytest.mark.parametrize("key", ["bodies_diff", "posture_diff", "bank_diff", "options_diff",
                                  "perturb_diff"])
 def test_every_difference_figure_uses_the_one_scale(key, synthetic):

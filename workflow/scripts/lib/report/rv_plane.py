@@ -84,7 +84,10 @@ def _xi_label(u: float) -> str:
     return "∞" if abs(u) < 1e-12 else f"{1 / u:.3g}"
 
 
-def contour_map(ax, m: rd.MapView, field, label, levels, cmap, fmt) -> None:
+def contour_map(ax, m: rd.MapView, field, label, levels, cmap, fmt,
+                colorbar_ticks: int = COLORBAR_TICKS):
+    """One contour map on `ax`; returns its line ContourSet (None: too few valid states), its
+    labels placed but not yet checked (label_contours does, once the figure is laid out)."""
     R, V, bad, Z = rd.grid(m, field)
     Z = np.where(bad, np.nan, Z.astype(float))
     norm = None
@@ -105,6 +108,7 @@ def contour_map(ax, m: rd.MapView, field, label, levels, cmap, fmt) -> None:
         levels = _levels(Z)
     Zm = np.ma.masked_invalid(Z)
     _invalid_backdrop(ax, R, V, bad)
+    cs = None
     if Zm.count() >= 4:
         if field in ("steer_deg", "steering_ratio", "roll_deg"):
             norm = BoundaryNorm(levels, plt.get_cmap(cmap).N, extend="both")
@@ -115,26 +119,64 @@ def contour_map(ax, m: rd.MapView, field, label, levels, cmap, fmt) -> None:
                          alpha=0.85)
         cs = ax.contour(R, Vf, Zm, levels=levels, colors="k", linewidths=0.6)
         # contour labels: every other level where there are many (dense lines near small
-        # radii), so neighbouring labels do not overlap
+        # radii); placed without breaking the lines here, and kept only where they collide
+        # with no other text once the figure is laid out (label_contours)
         labelled = levels[::2] if len(levels) > 9 else levels
         ax.clabel(cs, levels=[lv for lv in cs.levels if np.any(np.isclose(lv, labelled))],
-                  fmt=fmt, fontsize=6.5, inline=True, inline_spacing=1)
-        # a label centred at the top or right edge reaches past the axes, into the title or
-        # the colour bar: hidden (its line is labelled elsewhere or read from the colour bar)
-        top = V_LIM[0] + 0.94 * (V_LIM[1] - V_LIM[0])
-        right = R_LIM[0] + 0.95 * (R_LIM[1] - R_LIM[0])
-        for t in cs.labelTexts:
-            x, y = t.get_position()
-            if y > top or x > right:
-                t.set_visible(False)
-        ticks = _thin(levels)
-        cb = plt.colorbar(cf, ax=ax, shrink=0.85, ticks=ticks, pad=0.02, aspect=16)
+                  fmt=fmt, fontsize=CONTOUR_LABEL_PT, inline=False)
+        cs._report_fmt = fmt
+        ticks = _thin(levels, colorbar_ticks)
+        cb = plt.colorbar(cf, ax=ax, shrink=0.95, ticks=ticks, pad=0.02, aspect=14)
         cb.ax.tick_params(labelsize=6.5)
         if field == "steering_ratio":
             cb.ax.set_yticklabels([_xi_label(u) for u in ticks])
     _axes_rv(ax)
-    # pad: a contour label at the top edge reaches half its height above the axes
-    ax.set_title(label, fontsize=8.5, pad=9)
+    ax.set_title(label, fontsize=8.5, pad=3)
+    return cs
+
+
+CONTOUR_LABEL_PT = 6.5
+
+
+def label_contours(fig, sets) -> int:
+    """Keep the contour labels of `sets` (ContourSets labelled by contour_map) that lie within
+    their axes and collide with no other text (tick labels, titles, the other labels), then
+    break their lines under them; returns how many were left out. Dense lines (small radii,
+    steep maps) otherwise put labels on top of each other (issue 24); a map with fewer labels
+    is read from its colour bar. Boxes are the labels' glyph boxes as the figure is laid out
+    now (call it last), each grown by a point so that kept labels never touch."""
+    sets = [cs for cs in sets if cs is not None and cs.labelTexts]
+    if not sets:
+        return 0
+    fig.draw_without_rendering()
+    renderer = fig.canvas.get_renderer()
+    pad = fig.dpi / 72.0      # one point, in pixels
+    labels = {id(t) for cs in sets for t in cs.labelTexts}
+    placed = [t.get_window_extent(renderer) for t in legibility.drawn_texts(fig)
+              if id(t) not in labels]
+    dropped = 0
+    for cs in sets:
+        keep = {}
+        frame = cs.axes.bbox
+        # a label's level, from its colour value (one per labelled level)
+        values = list(cs.labelCValueList)
+        levels = [cs.labelLevelList[values.index(c)] for c in cs.labelCValues]
+        for t, level in zip(cs.labelTexts, levels, strict=True):
+            box = t.get_window_extent(renderer).padded(pad)
+            inside = (frame.x0 <= box.x0 and box.x1 <= frame.x1 and frame.y0 <= box.y0
+                      and box.y1 <= frame.y1)
+            if inside and not any(box.overlaps(b) for b in placed):
+                placed.append(box)
+                keep.setdefault(level, []).append(t.get_position())   # data coordinates
+            else:
+                dropped += 1
+        while cs.labelTexts:
+            cs.pop_label()
+        # the kept labels again, at the same points, now breaking their lines
+        for level, points in keep.items():
+            cs.clabel(levels=[level], manual=points, fmt=cs._report_fmt,
+                      fontsize=CONTOUR_LABEL_PT, inline=True, inline_spacing=1)
+    return dropped
 
 
 def _thin(levels, most: int = COLORBAR_TICKS) -> np.ndarray:
@@ -170,17 +212,22 @@ def _invalid_backdrop(ax, R, V, bad) -> None:
 
 def maps_figure(m: rd.MapView, title: str):
     # fixed margins, not constrained layout: these are drawn once per variant, and the layout
-    # solver was a third of the drawing time (the figure shows the same)
-    # two to a printed page in the appendix: a little flatter than 3:4
-    fig, axes = plt.subplots(2, 2, figsize=(FULL_IN, 0.68 * FULL_IN))
-    fig.subplots_adjust(left=0.085, right=0.985, bottom=0.1, top=0.89, wspace=0.3,
-                        hspace=0.48)
-    for ax, (field, label, levels, cmap, fmt) in zip(axes.ravel(), MAP_PANELS, strict=True):
-        contour_map(ax, m, field, label, levels, cmap, fmt)
+    # solver was a third of the drawing time (the figure shows the same). Flat panels sharing
+    # the radius axis (its ticks under the lower row) and the speed label (the left column's):
+    # a map prints 9.4 cm high, three to an A4 page.
+    fig, axes = plt.subplots(2, 2, figsize=(FULL_IN, 0.505 * FULL_IN), sharex=True)
+    fig.subplots_adjust(left=0.09, right=0.985, bottom=0.125, top=0.87, wspace=0.22,
+                        hspace=0.24)
+    sets = [contour_map(ax, m, field, label, levels, cmap, fmt, colorbar_ticks=7)
+            for ax, (field, label, levels, cmap, fmt) in zip(axes.ravel(), MAP_PANELS,
+                                                               strict=True)]
     for ax in axes[0]:
-        ax.set_xlabel("")           # the lower row's say it: room for the titles below them
+        ax.set_xlabel("")           # the lower row's say it
+    for ax in axes[:, 1]:
+        ax.set_ylabel("")           # the left column's says it
     fig.suptitle(_wrap(tex_safe(title) + " — hatched: invalid (tyre slip beyond limit)", 95),
-                 fontsize=9)
+                 fontsize=9, y=0.995)
+    label_contours(fig, sets)
     return fig
 
 
@@ -211,7 +258,8 @@ def draw_lines(ax, lines: dict, style_override: dict | None = None, label_suffix
 
 def chart_figure(m: rd.MapView, lines: dict, title: str):
     """Characteristic chart (thesis Fig 4-8): regions shaded and labelled, the four lines."""
-    fig, ax = plt.subplots(figsize=(FULL_IN, 0.46 * FULL_IN), layout="constrained")
+    # flat (6.9 cm printed): the legend's ten entries, tightly spaced, still fit beside it
+    fig, ax = plt.subplots(figsize=(FULL_IN, 0.37 * FULL_IN), layout="constrained")
     R, V, _, reg = rd.grid(m, "region", valid_only=False)
     names = [r for r in rd.REGION_ORDER if (reg == r).any()]
     ok = np.isfinite(V)
@@ -235,7 +283,7 @@ def chart_figure(m: rd.MapView, lines: dict, title: str):
                          label=f"not computed (φ > {top:g}°)"))
     # beside the chart, not over it: inside, it hid region labels and the lines' ends
     ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7,
-              borderaxespad=0.0)
+              borderaxespad=0.0, labelspacing=0.3, handleheight=0.6, borderpad=0.3)
     phi10 = lines.get("phi10_deg")
     extra = f" (φ10 = {phi10:.1f}°)" if isinstance(phi10, (int, float)) else ""
     _axes_rv(ax)
