@@ -330,6 +330,39 @@ def test_crowded_contour_labels_are_thinned(synthetic):
     assert _problems(fig) == []
 
 
+# The default run's difference grids, whose titles the fixture's few variants do not reach:
+# the twenty perturbations five a row (titles like 'C_lambda_r ×0.8, Δφ10 -4.5°'), the road
+# bank's five variants and the model options' two (long titles over their two panels).
+PERTURBED = ["p", "epsilon", "a_n", "a_n", "r_f", "r_r", "m_f", "m_r", "C_lambda_f",
+             "C_lambda_r"]
+GRIDS = {
+    "twenty perturbations": (5, 1, [f"{par} ×{f:g}, Δφ10 {d:+.1f}°" for par in PERTURBED
+                                    for f, d in ((0.8, -4.5), (1.2, 4.0))]),
+    "five banks": (2, 2, [f"road bank {b} deg, Δφ10 {b / 20:+.1f}°"
+                          for b in (-10, -5, 5, 10, 15)]),
+    "two model options": (2, 2, [f"geometry thesis, equations {e}, Δφ10 -1.5°"
+                                 for e in ("printed", "appendix")]),
+}
+
+
+@pytest.mark.parametrize("name", list(GRIDS))
+def test_a_full_difference_grid_is_legible(name, synthetic):
+    from lib.report import rv_plane, studyfigs
+
+    results, plan = synthetic
+    rv_plane.configure(plan)
+    ncols, nq, titles = GRIDS[name]
+    entry = studyfigs._differences(results, [("grand_king-p-x1.2", "grand_king")])[0]
+    panels = [dict(entry, row=k // ncols, col=k % ncols, title=t)
+              for k, t in enumerate(titles)]
+    fig = rv_plane.diff_grid_figure(panels, -(-len(panels) // ncols), ncols,
+                                    studyfigs.DIFF_COLUMNS[:nq],
+                                    "Kymco Grand King 125: change from the base, same (R_c, V)",
+                                    scale_set=scales.DEFAULT_SCALES)
+    assert fig.get_figheight() <= legibility.LAYOUTS["full"][1] * 96 / 110 + 1e-9
+    assert _problems(fig, legibility.layout_of("fig-perturb-diff")) == []
+
+
 @pytest.mark.parametrize("key", ["bodies_diff", "posture_diff", "bank_diff", "options_diff",
                                  "perturb_diff"])
 def test_every_difference_figure_uses_the_one_scale(key, synthetic):

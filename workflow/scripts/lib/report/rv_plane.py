@@ -300,25 +300,45 @@ def diff_grid_figure(panels: list[dict], nrows: int, ncols: int, columns: list[d
     `scale_set` = the plan's scales), diverging around 0 (RdBu_r, red = variant higher).
     Values beyond it take the end colours, the colour bar's arrows, and the title says how
     many. Blank: invalid in either variant, or outside the variant's valid speeds there.
-    `width`: the figure's, the panels share it."""
+    `width`: the figure's, the panels share it.
+
+    With one quantity its colour bar stands at the right and each panel is titled, wrapped to
+    its width; with several, a variant's panels stand side by side under one title (wrapped
+    to their width), each panel names its quantity in its corner (the upper left, where the
+    states beyond the envelope leave it blank), and the colour bars share one row below."""
+    from matplotlib.gridspec import GridSpec
+
+    multi = len(columns) > 1
     ncol_total = ncols * len(columns)
-    pw = (width - 0.5) / ncol_total
-    ph = 0.6 * pw          # flatter than square: six figures of these share the page budget
+    # the panels' width, less the speed axis's labels (and the colour bar's at the right)
+    pw = (width - 0.45 - (0 if multi else 0.75)) / ncol_total
+    ph = max(0.55, (0.42 if multi else 0.5) * pw)
     # no taller than the print box lets it be at full width (a taller figure prints narrower,
-    # its text with it): the box's height in drawn inches, less the titles and colour bars
+    # its text with it): the box's height in drawn inches
     tallest = legibility.LAYOUTS["full"][1] * legibility.CSS_PX_PER_IN / legibility.save_dpi()
-    ph = min(ph, (tallest - 1.05) / nrows - 0.42)
-    # titles: two lines at most (wrapped to the panel), then the quantity's label
-    chars = max(12, int(pw * 72 / 3.9))
-    fig, axes = plt.subplots(nrows, ncol_total, squeeze=False, sharex=True, sharey=True,
-                             figsize=(width, (ph + 0.42) * nrows + 1.0),
-                             layout="constrained")
+    note = "; ".join(n for n in notes_of(panels, columns, scale_set) if n)
+    head = tex_safe(title) + (f"\n{note}" if note else "")
+    fig = plt.figure(figsize=(width, 1.0), layout="constrained")
+    fig.get_layout_engine().set(h_pad=0.02, w_pad=0.02, hspace=0.03, wspace=0.02)
+    renderer = fig.canvas.get_renderer()
+    sup = _fit(head, width - 0.2, 8.5, renderer)
+    heads = {(p["row"], p["col"]): _fit(tex_safe(p["title"]), (pw * len(columns) - 0.1),
+                                        6.5, renderer) for p in panels}
+    title_rows = [max([h.count("\n") + 1 for (i, _), h in heads.items() if i == r] or [1])
+                  for r in range(nrows)]
+    # below the grid (several quantities): the colour bars, 0.1 in thick, ticks and label
+    fixed = (sup.count("\n") + 1) * 8.5 * 1.3 / 72 + 0.34 + (0.55 if multi else 0)
+    rows_in = [n * 6.5 * 1.25 / 72 + 0.1 for n in title_rows]
+    height = min(tallest, fixed + sum(rows_in) + nrows * ph)
+    fig.set_figheight(height)
+    grid = GridSpec(nrows, ncol_total, figure=fig)
+    axes = np.empty((nrows, ncol_total), object)
+    for i in range(nrows):
+        for j in range(ncol_total):
+            share = axes[0, 0] if (i or j) else None
+            axes[i, j] = fig.add_subplot(grid[i, j], sharex=share, sharey=share)
     used = np.zeros((nrows, ncol_total), bool)
-    mappables, notes = {}, []
-    for col in columns:
-        lim = scales.limit(col["key"], scale_set)
-        share = scales.beyond([p[col["key"]] for p in panels], lim)
-        notes.append(scales.clip_note(col["key"], share, lim))
+    mappables = {}
     for p in panels:
         for k, col in enumerate(columns):
             i, j = p["row"], p["col"] * len(columns) + k
@@ -335,37 +355,103 @@ def diff_grid_figure(panels: list[dict], nrows: int, ncols: int, columns: list[d
             else:
                 ax.text(0.5, 0.5, "no shared\nvalid state", transform=ax.transAxes,
                         ha="center", va="center", fontsize=6.5)
-            head = _wrap(tex_safe(p["title"]), chars)
-            ax.set_title(head + (f"\n{col['label'].split(' (')[0]}" if len(columns) > 1
-                                 else ""), fontsize=6.5)
-            ax.set_xlim(*R_LIM)
-            ax.set_ylim(*V_LIM)
-            ax.tick_params(labelsize=6.5)
-            # few ticks, the last dropped: it would touch the next panel's first
-            ax.xaxis.set_major_locator(MaxNLocator(3, prune="upper"))
-            ax.yaxis.set_major_locator(MaxNLocator(4, prune="upper"))
+            if multi:
+                ax.text(0.03, 0.95, col["label"].split(" (")[0], transform=ax.transAxes,
+                        ha="left", va="top", fontsize=6.5,
+                        bbox=dict(boxstyle="round,pad=0.15", fc="white", ec="none",
+                                  alpha=0.85))
+            if k == 0:   # the variant's title, over its panels
+                ax.set_title(heads[(p["row"], p["col"])], fontsize=6.5,
+                             loc="left" if multi else "center", pad=2)
+    for ax in axes.ravel():
+        ax.set_xlim(*R_LIM)
+        ax.set_ylim(*V_LIM)
+        ax.tick_params(labelsize=6.5)
+        # few ticks, the last dropped: it would touch the next panel's first
+        ax.xaxis.set_major_locator(MaxNLocator(3, prune="upper"))
+        ax.yaxis.set_major_locator(MaxNLocator(3, prune="upper"))
     for i in range(nrows):
         for j in range(ncol_total):
+            ax = axes[i, j]
+            # tick labels only at the left and the bottom of the grid (every panel shares
+            # the axes), and at the bottom of a column whose lower cells are empty
+            below = i + 1 < nrows and used[i + 1, j]
+            ax.tick_params(labelleft=j == 0, labelbottom=not below)
             if not used[i, j]:
-                axes[i, j].set_visible(False)
+                ax.set_visible(False)
         axes[i, 0].set_ylabel("V (km/h)", fontsize=7)
-    for ax in axes[-1]:
-        ax.set_xlabel("R$_c$ (m)", fontsize=7)
-    for col in columns:
+    for j in range(ncol_total):
+        last = max((i for i in range(nrows) if used[i, j]), default=nrows - 1)
+        axes[last, j].set_xlabel("R$_c$ (m)", fontsize=7)
+    for k, col in enumerate(columns):
         if col["key"] in mappables:
             lim = scales.limit(col["key"], scale_set)
-            cb = fig.colorbar(mappables[col["key"]], ax=axes, label=col["label"],
-                              shrink=0.6 if len(columns) > 1 else 0.8,
-                              location="right" if len(columns) == 1 else "bottom",
-                              aspect=30, ticks=np.linspace(-lim, lim, 5))
+            ticks = np.linspace(-lim, lim, 5)
+            if multi:
+                # each under its share of the grid's columns, side by side
+                group = ncol_total // len(columns)
+                cb = fig.colorbar(mappables[col["key"]],
+                                  ax=list(axes[:, k * group:(k + 1) * group].ravel()),
+                                  location="bottom", shrink=0.8, aspect=25, ticks=ticks,
+                                  pad=0.01)
+            else:
+                cb = fig.colorbar(mappables[col["key"]], ax=axes, location="right",
+                                  shrink=0.8, aspect=30, ticks=ticks)
             cb.ax.tick_params(labelsize=7)
             cb.set_label(col["label"], fontsize=7.5)
-    note = "; ".join(n for n in notes if n)
-    # wrapped to the figure's width at 8.5 pt (about 0.5 em a character)
-    chars = int(width * 72 / (8.5 * 0.55))
-    fig.suptitle(_wrap(tex_safe(title), chars) + (f"\n{_wrap(note, chars)}" if note else ""),
-                 fontsize=8.5)
+    fig.suptitle(sup, fontsize=8.5)
     return fig
+
+
+def notes_of(panels, columns, scale_set) -> list[str]:
+    """Per quantity, what lies beyond its colour range (scales.clip_note; '' when nothing)."""
+    notes = []
+    for col in columns:
+        lim = scales.limit(col["key"], scale_set)
+        share = scales.beyond([p[col["key"]] for p in panels], lim)
+        notes.append(scales.clip_note(col["key"], share, lim))
+    return notes
+
+
+def _fit(text: str, width_in: float, size: float, renderer) -> str:
+    """`text` in lines no wider than `width_in` at `size` points (measured as drawn): broken
+    after a comma or semicolon where it can be, else between words; each given line apart."""
+    from matplotlib.font_manager import FontProperties
+
+    prop = FontProperties(size=size)
+    limit = width_in * renderer.dpi
+
+    def wide(s):
+        return renderer.get_text_width_height_descent(s, prop, ismath=False)[0] > limit
+
+    out = []
+    for given in text.split("\n"):
+        parts = [q for q in _split_keep(given) if q]
+        line = ""
+        for part in parts:
+            trial = (line + " " + part).strip() if line else part
+            if not wide(trial):
+                line = trial
+                continue
+            if line:
+                out.append(line)
+            line = ""
+            for word in part.split(" "):     # a part too long alone: by words
+                trial = f"{line} {word}".strip()
+                if line and wide(trial):
+                    out.append(line)
+                    line = word
+                else:
+                    line = trial
+        out.append(line)
+    return "\n".join(out)
+
+
+def _split_keep(text: str) -> list[str]:
+    """`text` cut after each ', ' and '; ' (kept with the part before)."""
+    import re
+
+    return [q.strip() for q in re.split(r"(?<=[,;]) ", text)]
 
 
 def lines_grid_figure(panels: list[dict], ncols: int, title: str, width: float = HALF_IN):

@@ -62,7 +62,7 @@ def _label(plan, vid):
 
 def perturb_diff(results, plan, spec, tables):
     pairs, meta = [], []
-    ncols = 4
+    ncols = 5   # five a row: four rows of the twenty thesis perturbations
     for e in plan["perturbations"]:
         for x in e["variants"]:
             k = len(pairs)
