@@ -107,10 +107,14 @@ def tornado_figure(panels: list[dict], title: str):
     n = len(panels)
     ncols = min(3, n)
     nrows = -(-n // ncols)
-    height = max(1.6, 0.17 * max(len(p["rows"]) for p in panels) + 0.75)
+    # a bar pair 0.125 in (10.3 pt printed) apart: the 6.5 pt parameter names just clear
+    # each other; the legend in an empty cell of the grid when there is one
+    spare = n % ncols != 0
+    height = max(1.3, 0.125 * max(len(p["rows"]) for p in panels) + 0.55)
     fig, axes = plt.subplots(nrows, ncols, figsize=(fit_width_in("fig-tornado"),
-                                                    height * nrows + 0.6),
+                                                    height * nrows + (0.3 if spare else 0.5)),
                              squeeze=False, layout="constrained")
+    fig.get_layout_engine().set(h_pad=0.02, hspace=0.03)
     for ax in axes.ravel()[n:]:
         ax.set_visible(False)
     for ax, p in zip(axes.ravel(), panels, strict=False):
@@ -132,7 +136,15 @@ def tornado_figure(panels: list[dict], title: str):
         ax.set_title(tex_safe(p["title"]), fontsize=7)
         ax.grid(axis="y", visible=False)
     handles, labels = axes[0, 0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="outside lower center", ncol=2, fontsize=6.5)
+    if spare:
+        axes.ravel()[-1].legend(handles, labels, loc="center", fontsize=6.5, frameon=False)
+        key = axes.ravel()[-1]
+        key.set_visible(True)
+        key.set_axis_off()
+        key.set_xticks([])
+        key.set_yticks([])
+    else:
+        fig.legend(handles, labels, loc="outside lower center", ncol=2, fontsize=6.5)
     fig.suptitle(tex_safe(title), fontsize=8)
     return fig
 
@@ -144,11 +156,15 @@ def dashboard_figure(vehicles: list[dict], metrics: list[dict], title: str):
     n = len(metrics)
     ncols = min(3 if len(vehicles) <= 8 else (2 if len(vehicles) <= 16 else 1), n)
     nrows = -(-n // ncols)
-    # names under the bottom row only (shared x), upright so neighbours never touch
-    label_room = 0.075 * max((len(v["name"]) for v in vehicles), default=8)
+    # names under the bottom row only (shared x), upright so neighbours never touch, in two
+    # lines (a bar pair is 0.37 in wide: room for two lines of 6.5 pt side by side)
+    names = [_two_lines(tex_safe(v["name"])) for v in vehicles]
+    longest = max((len(line) for nm in names for line in nm.split("\n")), default=8)
+    label_room = 0.055 * longest + 0.1
     fig, axes = plt.subplots(nrows, ncols, figsize=(fit_width_in("fig-dashboard"),
-                                                    1.35 * nrows + label_room + 0.6),
+                                                    1.05 * nrows + label_room + 0.5),
                              squeeze=False, sharex=True, layout="constrained")
+    fig.get_layout_engine().set(h_pad=0.02, hspace=0.03)
     x = np.arange(len(vehicles))
     for ax, m in zip(axes.ravel(), metrics, strict=False):
         for k, colour in enumerate((OKABE[0], OKABE[4])):
@@ -182,7 +198,7 @@ def dashboard_figure(vehicles: list[dict], metrics: list[dict], title: str):
         ax.tick_params(axis="y", labelsize=6.5)
         ax.locator_params(axis="y", nbins=4)
         ax.yaxis.set_major_formatter(FormatStrFormatter("%.3g"))   # no offset text
-        ax.set_xticks(x, [tex_safe(v["name"]) for v in vehicles], rotation=90, fontsize=6.5)
+        ax.set_xticks(x, names, rotation=90, fontsize=6.5, linespacing=1.0)
         ax.tick_params(axis="x", labelbottom=False)
         ax.grid(axis="x", visible=False)
     for ax in axes.ravel()[n:]:
@@ -203,3 +219,12 @@ def dashboard_figure(vehicles: list[dict], metrics: list[dict], title: str):
     return fig
 
 
+def _two_lines(name: str) -> str:
+    """A name in two lines of about equal length (broken between words; one word: as it is)."""
+    words = name.split(" ")
+    if len(words) < 2:
+        return name
+    cuts = [(abs(len(" ".join(words[:k])) - len(" ".join(words[k:]))), k)
+            for k in range(1, len(words))]
+    k = min(cuts)[1]
+    return " ".join(words[:k]) + "\n" + " ".join(words[k:])

@@ -150,11 +150,13 @@ def tornado(results, plan, spec, tables):
                          else e["parameter"]})
         unit = f" ({m['unit']})" if m["unit"] else ""
         if any(r["low"] is not None or r["high"] is not None for r in rows):
-            panels.append({"title": m["title"], "xlabel": f"Δ from the base{unit}",
+            # short (a narrow panel's label reached past the figure's edge): the title says
+            # what Δ is
+            panels.append({"title": m["title"], "xlabel": f"Δ{unit or ' (–)'}",
                            "rows": rows})
         else:
             missing.append(m["title"])
-    title = "Perturbed parameters ranked by their effect"
+    title = "Perturbed parameters ranked by their effect: Δ, the change from the base"
     if missing:  # said in the figure, not silently left out
         title += f"\nnot shown (base or every variant beyond the envelope): {', '.join(missing)}"
     return metric_charts.tornado_figure(panels, title)
