@@ -463,9 +463,12 @@ def lines_grid_figure(panels: list[dict], ncols: int, title: str, width: float =
     nrows = max(1, -(-len(panels) // ncols))
     pw = (width - 0.45) / ncols
     chars = max(12, int(pw * 72 / 4.2))
+    # flat panels (the lines are read against the speed axis, 0.45 of the width high): the
+    # studies' four to twenty panels in 9.5 to 12.5 cm of the page
     fig, axes = plt.subplots(nrows, ncols, squeeze=False, sharex=True, sharey=True,
-                             figsize=(width, (0.62 * pw + 0.35) * nrows + 0.9),
+                             figsize=(width, (0.45 * pw + 0.3) * nrows + 0.75),
                              layout="constrained")
+    fig.get_layout_engine().set(h_pad=0.02, w_pad=0.02, hspace=0.03, wspace=0.02)
     seen = set()
     for ax, p in zip(axes.ravel(), panels, strict=False):
         for lines, colour, lw in ((p["base"], "#000000", 1.2), (p["variant"], OKABE[1], 1.7)):
@@ -480,21 +483,24 @@ def lines_grid_figure(panels: list[dict], ncols: int, title: str, width: float =
         ax.set_title(_wrap(tex_safe(p["title"]), chars), fontsize=7)
         ax.set_xlim(*R_LIM)
         ax.set_ylim(*V_LIM)
-        ax.tick_params(labelsize=7)
+        ax.tick_params(labelsize=6.5)
         ax.locator_params(axis="x", nbins=4)
+        ax.locator_params(axis="y", nbins=3)
     for ax in axes.ravel()[len(panels):]:
         ax.set_visible(False)
     for ax in axes[:, 0]:
-        ax.set_ylabel("V (km/h)")
-    for ax in axes[-1]:
-        ax.set_xlabel("R$_c$ (m)")
+        ax.set_ylabel("V (km/h)", fontsize=7.5)
+    for k, ax in enumerate(axes.ravel()[:len(panels)]):
+        if k + ncols >= len(panels):        # the lowest panel of each column
+            ax.set_xlabel("R$_c$ (m)", fontsize=7.5)
+            ax.tick_params(labelbottom=True)
     handles = [Line2D([], [], color="#000000", lw=1.2, label="base"),
                Line2D([], [], color=OKABE[1], lw=1.7, label="variant")]
     handles += [Line2D([], [], color="0.3", ls=LINE_STYLE[n]["ls"], lw=1.4,
                        label=rd.LINE_NAMES[n]) for n in ("phi10", "delta0", "tau0", "xi1")
                 if n in seen]
-    fig.legend(handles=handles, loc="outside lower center", ncol=min(len(handles), 3),
-               fontsize=7)
+    fig.legend(handles=handles, loc="outside lower center", ncol=len(handles), fontsize=7,
+               columnspacing=1.2, handlelength=2.2)
     fig.suptitle(_wrap(tex_safe(title), int(width * 72 / 5.2)), fontsize=8.5)
     return fig
 

@@ -87,7 +87,9 @@ def perturb_lines(results, plan, spec, tables):
             panels.append({"title": f"{e['parameter']} ×{x['factor']:g}",
                            "base": rd.load_lines(results, e["base"]),
                            "variant": rd.load_lines(results, x["id"])})
-    ncols = max(len(e["variants"]) for e in plan["perturbations"])
+    # five a row, as the differences (at least a parameter's factors a row)
+    ncols = max(5, max(len(e["variants"]) for e in plan["perturbations"]))
+    ncols = min(ncols, len(panels))
     return rv_plane.lines_grid_figure(panels, ncols, "Characteristic lines, scaled against "
                                       "the base (black)", width=rv_plane.FULL_IN)
 
