@@ -363,6 +363,23 @@ def test_a_full_difference_grid_is_legible(name, synthetic):
     assert _problems(fig, legibility.layout_of("fig-perturb-diff")) == []
 
 
+def test_a_long_agreement_matrix_is_legible():
+    """The default run's 26 effect directions (the fixture has a few): two matrices side by
+    side, within the half-width box's height."""
+    from lib.report import studyfigs, validation_charts
+
+    rows = [f"T4-{7 + k // 2}: C_lambda_r x{0.8 + 0.4 * (k % 2):g}" for k in range(18)]
+    rows += [f"T5-8: rider lean out 15 deg {k}" for k in range(8)]
+    columns = [c for _, c in studyfigs.AGREEMENT_COLUMNS]
+    verdicts = ["agree", "disagree", "missing"]
+    cells = {(i, j): {"verdict": verdicts[(i + j) % 3], "text": "↕/↓"}
+             for i in range(len(rows)) for j in range(len(columns))}
+    fig = validation_charts.agreement_figure(rows, columns, cells,
+                                             "Effect directions: ours / thesis")
+    assert len([ax for ax in fig.axes if ax.get_visible()]) == 2
+    assert _problems(fig, legibility.layout_of("fig-agreement")) == []
+
+
 @pytest.mark.parametrize("key", ["bodies_diff", "posture_diff", "bank_diff", "options_diff",
                                  "perturb_diff"])
 def test_every_difference_figure_uses_the_one_scale(key, synthetic):

@@ -19,9 +19,11 @@ def torque_parts_figure(blocks: list[dict], title: str):
     """Signed stacked bars of the seven steering-torque parts vs speed, one panel per radius;
     the black line with dots is the total torque the rider applies."""
     # at most the print box's height (12.5 cm for a half-width figure), or it prints smaller
+    # flat panels, the speed axis named under the lowest (each panel has its own speeds)
     fig, axes = plt.subplots(len(blocks), 1, figsize=(fit_width_in("fig-torque-parts"),
-                                                      min(4.8, 1.15 * len(blocks) + 1.2)),
+                                                      min(4.8, 0.8 * len(blocks) + 0.95)),
                              squeeze=False, layout="constrained")
+    fig.get_layout_engine().set(h_pad=0.02, hspace=0.02)
     colours = OKABE[:7]
     for ax, b in zip(axes[:, 0], blocks, strict=True):
         speeds = np.asarray(b["speeds"], float)
@@ -41,12 +43,14 @@ def torque_parts_figure(blocks: list[dict], title: str):
             neg += np.where(v < 0, v, 0)
         ax.plot(speeds, b["total"], "k-o", ms=3, lw=1.4, label="total τ")
         ax.axhline(0, color="k", lw=0.6)
-        ax.set_title(f"R$_c$ = {b['radius']:g} m", fontsize=7)
-        ax.set_xlabel("Speed V (km/h)", fontsize=7)
+        ax.set_title(f"R$_c$ = {b['radius']:g} m", fontsize=7, pad=2)
         ax.set_ylabel("part (N m)", fontsize=7)
-        ax.tick_params(labelsize=7)
+        ax.tick_params(labelsize=6.5)
+        ax.locator_params(axis="y", nbins=3)
+    axes[-1, 0].set_xlabel("Speed V (km/h)", fontsize=7)
     handles, labels = axes[0, 0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="outside lower center", ncol=3, fontsize=6.5)
+    fig.legend(handles, labels, loc="outside lower center", ncol=4, fontsize=6.5,
+               columnspacing=1.0, handlelength=1.5)
     fig.suptitle(tex_safe(title), fontsize=8)
     return fig
 

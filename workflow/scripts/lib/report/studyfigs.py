@@ -275,16 +275,17 @@ def agreement(results, plan, spec, tables):
     for r in tables["validation"]:
         if r["unit"] != "direction":
             continue
-        name = f"{r['source']}: {r['item']}"
+        name = f"{r['source'].replace('Table ', 'T')}: {r['item']}"   # T4-7: Table 4-7
         if name not in rows:
             rows.append(name)
         cells[(rows.index(name), keys.index(r["quantity"]))] = {
             "verdict": r["verdict"],
-            "text": f"{ARROW.get(r['ours'], r['ours'])} / {ARROW.get(r['thesis'], '')}"}
+            "text": f"{ARROW.get(r['ours'], r['ours'])}/{ARROW.get(r['thesis'], '')}"}
     if not rows:
         rows = ["no effect direction published"]
     return validation_charts.agreement_figure(rows, [c for _, c in AGREEMENT_COLUMNS], cells,
-                                              "Effect directions: ours / thesis")
+                                              "Effect directions: ours / thesis "
+                                              "(T4-7: the thesis's Table 4-7)")
 
 
 MAKERS = {"perturb_diff": perturb_diff, "perturb_lines": perturb_lines, "diff": diff,

@@ -99,32 +99,50 @@ VERDICT_COLOURS = {"agree": "#009E73", "disagree": "#D55E00", "missing": "#DDDDD
 
 def agreement_figure(rows: list[str], columns: list[str], cells: dict, title: str):
     """Matrix of effect-direction verdicts: rows = study case, columns = quantity; cell
-    colour = agree / disagree / no direction to compare, with the two arrows written in."""
+    colour = agree / disagree / no direction to compare, with the two arrows written in.
+    More than SPLIT_ROWS rows are drawn as two matrices side by side (the first half of the
+    rows left), so the figure is half as tall; the column headers wrap at their spaces."""
     from matplotlib.colors import ListedColormap
 
     order = ["agree", "disagree", "missing"]
     Z = np.full((len(rows), len(columns)), np.nan)
     for (i, j), c in cells.items():
         Z[i, j] = order.index(c["verdict"])
-    # at most the half-width box's height (12.5 cm printed, 4.25 in drawn), or the whole
-    # figure prints smaller and its text below 6.5 pt; rows are then 0.12 in or more apart
-    fig, ax = plt.subplots(figsize=(MATRIX_IN, min(0.2 * len(rows) + 1.2, 4.25)),
-                           layout="constrained")
-    ax.imshow(np.ma.masked_invalid(Z), cmap=ListedColormap([VERDICT_COLOURS[k] for k in order]),
-              vmin=-0.5, vmax=2.5, aspect="auto")
-    for (i, j), c in cells.items():
-        ax.text(j, i, c["text"], ha="center", va="center", fontsize=7)
-    ax.set_xticks(range(len(columns)), [tex_safe(c) for c in columns], fontsize=6.5)
-    ax.set_yticks(range(len(rows)), [tex_safe(r) for r in rows], fontsize=7)
-    ax.xaxis.tick_top()
-    ax.grid(False)
-    ax.set_xticks(np.arange(-0.5, len(columns)), minor=True)
-    ax.set_yticks(np.arange(-0.5, len(rows)), minor=True)
-    ax.grid(which="minor", color="white", lw=1.5)
-    ax.tick_params(which="minor", length=0)
+    blocks = 2 if len(rows) > SPLIT_ROWS else 1
+    per = -(-len(rows) // blocks)
+    heads = [tex_safe(c).replace(" ", "\n") if blocks > 1 else tex_safe(c) for c in columns]
+    # rows 0.14 in apart (7 pt text, 11 pt printed pitch); at most the half-width box's
+    # height (12.5 cm printed, 4.25 in drawn), or the whole figure prints smaller
+    fig, axes = plt.subplots(1, blocks, figsize=(MATRIX_IN, min(0.14 * per + 1.25, 4.25)),
+                             squeeze=False, layout="constrained")
+    fig.get_layout_engine().set(w_pad=0.02, wspace=0.04)
+    cmap = ListedColormap([VERDICT_COLOURS[k] for k in order])
+    for b, ax in enumerate(axes[0]):
+        lo, hi = b * per, min(len(rows), (b + 1) * per)
+        ax.imshow(np.ma.masked_invalid(Z[lo:hi]), cmap=cmap, vmin=-0.5, vmax=2.5,
+                  aspect="auto")
+        for (i, j), c in cells.items():
+            if lo <= i < hi:
+                ax.text(j, i - lo, c["text"], ha="center", va="center", fontsize=7)
+        ax.set_xticks(range(len(columns)), heads, fontsize=6.5, linespacing=1.0)
+        ax.set_yticks(range(hi - lo), [tex_safe(r) for r in rows[lo:hi]], fontsize=7)
+        ax.set_ylim(per - 0.5, -0.5)      # the blocks' rows the same height
+        ax.xaxis.tick_top()
+        ax.grid(False)
+        ax.set_xticks(np.arange(-0.5, len(columns)), minor=True)
+        ax.set_yticks(np.arange(-0.5, hi - lo), minor=True)
+        ax.grid(which="minor", color="white", lw=1.5)
+        ax.tick_params(which="minor", length=0)
+        ax.tick_params(which="major", length=2, pad=1.5)
+        for side in ("bottom", "left"):
+            ax.spines[side].set_visible(False)
     handles = [Patch(facecolor=VERDICT_COLOURS[k], label=lab) for k, lab in
                (("agree", "agrees"), ("disagree", "disagrees"),
                 ("missing", "no direction (line absent / mixed)"))]
-    fig.legend(handles=handles, loc="outside lower center", ncol=2, fontsize=6.5)
-    ax.set_title(tex_safe(title), fontsize=9)
+    fig.legend(handles=handles, loc="outside lower center", ncol=3, fontsize=6.5,
+               columnspacing=1.0)
+    fig.suptitle(tex_safe(title), fontsize=9)
     return fig
+
+
+SPLIT_ROWS = 14
