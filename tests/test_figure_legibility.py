@@ -207,7 +207,9 @@ def _placement(_):
         grid[key] = np.where((X > 0.7) & (Z > 0.55), np.nan, values).ravel()
     positions = [{"position": p, "x_m": x, "z_m": z} for p, x, z in
                  (("engine_bay", 0.3, 0.3), ("footboard", 0.72, 0.25), ("trunk", 0.35, 0.62))]
-    summary = {"label": "Hybrid A (two batteries in the engine bay, two under the floor)",
+    # the default run's longest label (its title was cut off at both edges)
+    summary = {"label": "Hybrid A (hub motor, two batteries on the footboard) = Hybrid B "
+                        "(hub motor, two batteries in the rear trunk)",
                "pack_mass_kg": 16.0, "positions": positions,
                "optimum": {"feasible": True, "x_m": 0.79, "z_m": 0.22}}
     return pf.contour_figure(grid, summary), "fig-place-"

@@ -15,6 +15,7 @@ if (ROOT / "matplotlibrc").exists():
 from solver.io import read_columns, read_json, write_rows  # noqa: E402
 
 from .report.legibility import save  # noqa: E402  (checks, then solver.io.write_png)
+from .report.style import fit_text, tex_safe  # noqa: E402
 
 PANELS = (("phi10_deg", "φ10 (deg)"), ("torque_Nm_R30_phi15", "τ at R 30 m, φ 15° (N m)"),
           ("torque_gradient_Nm_per_g_V50", "dτ/da_y at 50 km/h (N m/g)"))
@@ -49,7 +50,9 @@ def contour_figure(grid, summary):
         ax.set_xlabel("pack x (m)")
         ax.set_ylabel("pack z (m)")
     axes[0].legend(fontsize=6.5, loc="upper right")
-    fig.suptitle(f"{summary['label']}: {summary['pack_mass_kg']:g} kg pack", fontsize=10)
+    # wrapped to the figure's width (a long variant label was cut at both edges)
+    fig.suptitle(fit_text(tex_safe(f"{summary['label']}: {summary['pack_mass_kg']:g} kg pack"),
+                          fig.get_figwidth() - 0.2, 10), fontsize=10)
     return fig
 
 

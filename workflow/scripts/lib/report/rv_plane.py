@@ -12,7 +12,7 @@ from matplotlib.ticker import MaxNLocator
 
 from . import data as rd
 from . import legibility, scales
-from .style import OKABE, tex_safe
+from .style import OKABE, fit_text, tex_safe
 
 # Figure widths: each drawn at the width it prints at in its place in the report (legibility),
 # so its text prints at about its set size (issue 24: on A4, nothing below 6.5 pt).
@@ -321,8 +321,8 @@ def diff_grid_figure(panels: list[dict], nrows: int, ncols: int, columns: list[d
     fig = plt.figure(figsize=(width, 1.0), layout="constrained")
     fig.get_layout_engine().set(h_pad=0.02, w_pad=0.02, hspace=0.03, wspace=0.02)
     renderer = fig.canvas.get_renderer()
-    sup = _fit(head, width - 0.2, 8.5, renderer)
-    heads = {(p["row"], p["col"]): _fit(tex_safe(p["title"]), (pw * len(columns) - 0.1),
+    sup = fit_text(head, width - 0.2, 8.5, renderer)
+    heads = {(p["row"], p["col"]): fit_text(tex_safe(p["title"]), (pw * len(columns) - 0.1),
                                         6.5, renderer) for p in panels}
     title_rows = [max([h.count("\n") + 1 for (i, _), h in heads.items() if i == r] or [1])
                   for r in range(nrows)]
@@ -411,47 +411,6 @@ def notes_of(panels, columns, scale_set) -> list[str]:
         share = scales.beyond([p[col["key"]] for p in panels], lim)
         notes.append(scales.clip_note(col["key"], share, lim))
     return notes
-
-
-def _fit(text: str, width_in: float, size: float, renderer) -> str:
-    """`text` in lines no wider than `width_in` at `size` points (measured as drawn): broken
-    after a comma or semicolon where it can be, else between words; each given line apart."""
-    from matplotlib.font_manager import FontProperties
-
-    prop = FontProperties(size=size)
-    limit = width_in * renderer.dpi
-
-    def wide(s):
-        return renderer.get_text_width_height_descent(s, prop, ismath=False)[0] > limit
-
-    out = []
-    for given in text.split("\n"):
-        parts = [q for q in _split_keep(given) if q]
-        line = ""
-        for part in parts:
-            trial = (line + " " + part).strip() if line else part
-            if not wide(trial):
-                line = trial
-                continue
-            if line:
-                out.append(line)
-            line = ""
-            for word in part.split(" "):     # a part too long alone: by words
-                trial = f"{line} {word}".strip()
-                if line and wide(trial):
-                    out.append(line)
-                    line = word
-                else:
-                    line = trial
-        out.append(line)
-    return "\n".join(out)
-
-
-def _split_keep(text: str) -> list[str]:
-    """`text` cut after each ', ' and '; ' (kept with the part before)."""
-    import re
-
-    return [q.strip() for q in re.split(r"(?<=[,;]) ", text)]
 
 
 def lines_grid_figure(panels: list[dict], ncols: int, title: str, width: float = HALF_IN):
