@@ -23,15 +23,22 @@ TOP = 5           # parameters shown per output (every index: sensitivity/indice
 WIDTH_IN, HALF_IN = 6.4, 4.98
 
 
-def _grid(n, width, panel_height):
-    """Panels two a row (one when there is one), and the axes in reading order."""
+def _grid(n, width, panel_height, extra=0.3):
+    """Panels two a row (one when there is one), and the axes in reading order; `extra`: the
+    height of what is outside the panels (a legend below them)."""
     ncols = min(2, n)
     nrows = -(-n // ncols)
-    fig, axes = plt.subplots(nrows, ncols, figsize=(width, panel_height * nrows + 0.3),
+    fig, axes = plt.subplots(nrows, ncols, figsize=(width, panel_height * nrows + extra),
                              squeeze=False, layout="constrained")
+    fig.get_layout_engine().set(h_pad=0.02, hspace=0.03)
     for ax in axes.ravel()[n:]:
         ax.set_visible(False)
     return fig, axes.ravel()[:n]
+
+
+def _lowest(axes, k, ncols=2):
+    """Whether panel k is the lowest of its column (the one to name the shared x axis)."""
+    return k + ncols >= len(axes)
 
 
 def _wrap(text, width):
@@ -55,8 +62,10 @@ def by_output(rows):
 def indices_figure(rows, summary):
     groups = by_output(rows)
     names = list(groups) or ["none"]
-    fig, axes = _grid(len(names), WIDTH_IN, 1.25)
-    for ax, name in zip(axes, names, strict=True):
+    # the x axis (the index, [-0.2, 1.2] in every panel) named under the lowest panels, one
+    # legend below them all
+    fig, axes = _grid(len(names), WIDTH_IN, 0.95, extra=0.35)
+    for k, (ax, name) in enumerate(zip(axes, names, strict=True)):
         if name not in groups:
             ax.text(0.5, 0.5, "no output could be estimated", ha="center", transform=ax.transAxes)
             continue
@@ -76,11 +85,14 @@ def indices_figure(rows, summary):
         wide = any(float(r[k]) > 1.2 or float(r[k]) < -0.2 for r in top
                    for k in ("S1_low", "S1_high", "ST_low", "ST_high", "S1", "ST"))
         ax.set_xlim(-0.2, 1.2)
-        ax.set_xlabel("Sobol' index (bars: 95 % interval)", fontsize=7)
+        if _lowest(axes, k):
+            ax.set_xlabel("Sobol' index (bars: 95 % interval)", fontsize=7)
         ax.set_title(_wrap(f"{label(name)}, N = {summary['sample_size']}"
                            + (" (clipped: estimates outside [-0.2, 1.2])" if wide else ""), 44),
-                     fontsize=8)
-        ax.legend(loc="lower right", fontsize=7)
+                     fontsize=8, pad=3)
+    handles, labels = axes[0].get_legend_handles_labels()
+    if handles:
+        fig.legend(handles, labels, loc="outside lower center", ncol=2, fontsize=7)
     return fig
 
 
@@ -88,20 +100,25 @@ def convergence_figure(rows, indices):
     groups, conv = by_output(indices), by_output(rows)
     names = [n for n in groups if n in conv] or ["none"]
     # three rows within the half-width box's 12.5 cm (else it prints shrunk, its text too)
-    fig, axes = _grid(len(names), HALF_IN, 1.3)
-    for ax, name in zip(axes, names, strict=True):
+    # the sample size named under the lowest panels, the index beside the left ones
+    fig, axes = _grid(len(names), HALF_IN, 1.0)
+    for k, (ax, name) in enumerate(zip(axes, names, strict=True)):
         if name not in groups:
             continue
         for r in groups[name][:3]:
             pts = [(int(c["sample_size"]), float(c["ST"])) for c in conv[name]
                    if c["parameter"] == r["parameter"]]
-            ax.plot(*zip(*pts, strict=True), marker="o", label=f"ST {r['parameter']}")
+            ax.plot(*zip(*pts, strict=True), marker="o", ms=3.5, label=r["parameter"])
         ax.set_xscale("log", base=2)
-        ax.set_xlabel("base samples N", fontsize=7)
-        ax.set_ylabel("total index ST", fontsize=7)
+        if _lowest(axes, k):
+            ax.set_xlabel("base samples N", fontsize=7)
+        if k % 2 == 0:
+            ax.set_ylabel("total index ST", fontsize=7)
         ax.tick_params(labelsize=6.5)
-        ax.set_title(output_label(name)[0], fontsize=9)
-        ax.legend(fontsize=6.5)
+        ax.locator_params(axis="y", nbins=3)
+        ax.set_title(output_label(name)[0], fontsize=8, pad=3)
+        ax.legend(fontsize=6.5, labelspacing=0.2, borderpad=0.25, handlelength=1.5,
+                  markerscale=0.8)
     return fig
 
 
@@ -114,7 +131,8 @@ def tornado_figure(rows):
     names = list(groups)
     # a side with no value names its reason in the label, two lines: taller panels then
     reasons = any(not _finite(r["output_low"]) or not _finite(r["output_high"]) for r in rows)
-    fig, axes = _grid(max(len(names), 1), WIDTH_IN, 2.2 if reasons else 1.4)
+    # one legend below the panels
+    fig, axes = _grid(max(len(names), 1), WIDTH_IN, 1.9 if reasons else 1.05, extra=0.35)
     for ax, name in zip(axes, names, strict=False):
         top = [r for r in groups[name] if _finite(r["output_low"]) or _finite(r["output_high"])]
         top = top[:TOP]
@@ -143,7 +161,11 @@ def tornado_figure(rows):
         ax.tick_params(axis="x", labelsize=7)
         ax.invert_yaxis()
         ax.set_xlabel(_wrap(label(name), 44), fontsize=7)
-        ax.legend(loc="lower right", fontsize=6.5)
+        ax.locator_params(axis="x", nbins=5)
+    handles, labels = next(((h, lab) for h, lab in (ax.get_legend_handles_labels()
+                                                    for ax in axes) if h), ([], []))
+    if handles:
+        fig.legend(handles, labels, loc="outside lower center", ncol=2, fontsize=6.5)
     return fig
 
 
