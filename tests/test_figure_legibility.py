@@ -263,6 +263,36 @@ def _measurement(_):
     return mf.draw(tables, title), "fig-meas-"
 
 
+def _stability(_):
+    """The stability figure with its placement maps (the default run's layout): five vehicles
+    straight, the turn vehicle at five rolls, two design spaces (rows in read_modes' and
+    read_map's shapes)."""
+    from lib import stability_figures as stf
+
+    speeds = np.arange(20.0, 141.0, 10.0)
+    tables, names = {}, {}
+    for k, (vid, name) in enumerate((("choinori", "Tailing Choinori 50"),
+                                     ("grand_king", "Kymco Grand King 125"),
+                                     ("gtr", "Yamaha GTR FI 125"),
+                                     ("motorcycle1", "Motorcycle 1"),
+                                     ("venox", "Kymco Venox 250"))):
+        rolls = (0.0, 5.0, 10.0, 15.0, 20.0) if vid == "grand_king" else (0.0,)
+        tables[vid] = [{"speed_kmh": v, "roll_deg": r, "mode": mode,
+                        "damping_ratio": (0.5 * np.exp(-v / 40) + 0.1 - 0.005 * r + 0.01 * k
+                                          if mode == "weave" else -0.001 * v + 0.01 * k)}
+                       for r in rolls for v in speeds for mode in ("weave", "wobble")]
+        names[vid] = name
+    xs, zs = np.linspace(0.15, 0.8, 8), np.linspace(0.2, 0.65, 6)
+    rows, parts = [], []
+    for space in ("ev", "hybrid_a"):
+        rows += [{"space": space, "x_m": x, "z_m": z, "damping_ratio": 0.04 + 0.04 * x - 0.01 * z}
+                 for x in xs for z in zs]
+        parts.append({"space": space, "speed_kmh": 100.0,
+                      "best": {"x_m": 0.8, "z_m": 0.2},
+                      "phi10_optimum": {"x_m": 0.79, "z_m": 0.22, "feasible": True}})
+    return stf.stability_figure(tables, names, "grand_king", parts, rows), stf.FIGURE_ID
+
+
 FIGURES = {
     "maps grand_king": _variant("grand_king", "maps"),
     "maps (markup name)": _variant("evil-empty", "maps"),
@@ -281,6 +311,7 @@ FIGURES = {
     "air maps": _aero("aero"),
     "acceleration parts": _aero("accel"),
     "measurement": _measurement,
+    "stability with placement maps": _stability,
 }
 
 

@@ -36,8 +36,8 @@ def speed_panels(axes, tables, names, turn_vehicle):
         colour = OKABE[i % len(OKABE)]
         for ax, mode in ((weave, "weave"), (wobble, "wobble")):
             ax.plot(*_curve(rows, 0.0, mode), color=colour, linewidth=1.2, label=names[vid])
-    weave.set_title("weave, straight")
-    wobble.set_title("wobble, straight")
+    weave.set_title("weave, straight", fontsize=8.5)
+    wobble.set_title("wobble, straight", fontsize=8.5)
     entries = []
     if turn_vehicle in tables:
         rows = tables[turn_vehicle]
@@ -48,13 +48,15 @@ def speed_panels(axes, tables, names, turn_vehicle):
             turn.plot(*_curve(rows, roll, "wobble"), color=colour, linewidth=1.0,
                       linestyle="--")
             entries.append((line, f"φ {roll:g}°" + (" (straight)" if roll == 0 else "")))
-        turn.set_title("in the turn:\nweave —, wobble --")   # the vehicle: in the caption
+        # the vehicle: in the caption
+        turn.set_title("in the turn:\nweave —, wobble --", fontsize=8.5, linespacing=1.0)
     else:
         turn.set_axis_off()
     for ax in axes:
         _zero(ax)
-        ax.set_xlabel("V (km/h)")
-    weave.set_ylabel("damping ratio ζ")
+        ax.set_xlabel("V (km/h)", fontsize=8)
+        ax.tick_params(labelsize=7)
+    weave.set_ylabel("damping ratio ζ", fontsize=8)
     return entries
 
 
@@ -72,9 +74,10 @@ def map_panel(ax, part_rows, optimum, best, label):
     if optimum["feasible"]:
         ax.plot(optimum["x_m"] * 1000, optimum["z_m"] * 1000, marker="D", color=OKABE[1],
                 markersize=6, linestyle="none", markeredgecolor="k", markeredgewidth=0.5)
-    ax.set_title(label)
-    ax.set_xlabel("pack x (mm)")
-    ax.set_ylabel("pack z (mm)")
+    ax.set_title(label, fontsize=8.5)
+    ax.set_xlabel("pack x (mm)", fontsize=8)
+    ax.set_ylabel("pack z (mm)", fontsize=8)
+    ax.tick_params(labelsize=7)
     return image
 
 
@@ -82,18 +85,25 @@ def stability_figure(tables, names, turn_vehicle, placement=(), map_rows=()):
     """tables: {vehicle: rows of read_modes}; placement: stability_report.placement_part."""
     width = legibility.fit_width_in(FIGURE_ID)
     rows_n = 2 if placement else 1
-    fig = plt.figure(figsize=(width, 2.25 * rows_n + 0.1), layout="constrained")
+    # flat rows (9.6 cm printed with the maps): the rolls' key inside the turn panel, the
+    # vehicles' and the marks' in the cell beside the maps
+    fig = plt.figure(figsize=(width, (1.65 if placement else 2.0) * rows_n + 0.1),
+                     layout="constrained")
+    fig.get_layout_engine().set(h_pad=0.02, hspace=0.02)
     grid = fig.add_gridspec(rows_n, 3)
     axes = [fig.add_subplot(grid[0, j]) for j in range(3)]
     for ax in axes[1:]:
         ax.sharey(axes[0])
     entries = speed_panels(axes, tables, names, turn_vehicle)
     handles, labels = axes[0].get_legend_handles_labels()
-    handles += [e[0] for e in entries]
-    labels += [e[1] for e in entries]
     if not placement:
+        handles += [e[0] for e in entries]
+        labels += [e[1] for e in entries]
         fig.legend(handles, labels, loc="outside lower center", ncols=3)
         return fig
+    if entries:
+        axes[2].legend([e[0] for e in entries], [e[1] for e in entries], loc="best",
+                       fontsize=6.5, labelspacing=0.2, borderpad=0.3, handlelength=1.5)
     maps, images = [], []
     for j, part in enumerate(placement[:2]):
         ax = fig.add_subplot(grid[1, j])
@@ -105,10 +115,13 @@ def stability_figure(tables, names, turn_vehicle, placement=(), map_rows=()):
     high = max(np.nanmax(im.get_array()) for im in images)
     for im in images:
         im.set_clim(low, high)
-    fig.colorbar(images[0], ax=maps, label=f"weave ζ at {placement[0]['speed_kmh']:g} km/h",
-                 shrink=0.9)
+    bar = fig.colorbar(images[0], ax=maps, shrink=0.9)
+    bar.set_label(f"weave ζ at {placement[0]['speed_kmh']:g} km/h", fontsize=8)
+    bar.ax.tick_params(labelsize=7)
     key = fig.add_subplot(grid[1, 2])
     key.set_axis_off()
+    key.set_xticks([])      # no tick labels (the axis is off) for the legibility check
+    key.set_yticks([])
     marks = [plt.Line2D([], [], marker="*", color=OKABE[5], markeredgecolor="k",
                         markersize=9, linestyle="none"),
              plt.Line2D([], [], marker="D", color=OKABE[1], markeredgecolor="k",
