@@ -40,7 +40,7 @@ def unchecked_text(html: str) -> list[str]:
 def repository_names(html: str) -> list[str]:
     text = body_text(html)
     # the one download link whose name is a file of the repository: the config file, embedded
-    text = re.sub(r"\(config\.yaml, \d+ lines\)", "", text)
+    text = re.sub(r"\([\w.-]+\.yaml, \d+ lines\)", "", text)
     return [text[max(m.start() - 50, 0):m.end() + 20] for m in REPOSITORY_NAME.finditer(text)]
 
 

@@ -277,10 +277,19 @@ def _stability(_):
                                      ("motorcycle1", "Motorcycle 1"),
                                      ("venox", "Kymco Venox 250"))):
         rolls = (0.0, 5.0, 10.0, 15.0, 20.0) if vid == "grand_king" else (0.0,)
-        tables[vid] = [{"speed_kmh": v, "roll_deg": r, "mode": mode,
-                        "damping_ratio": (0.5 * np.exp(-v / 40) + 0.1 - 0.005 * r + 0.01 * k
-                                          if mode == "weave" else -0.001 * v + 0.01 * k)}
-                       for r in rolls for v in speeds for mode in ("weave", "wobble")]
+        rows = []
+        for r in rolls:
+            for v in speeds:
+                for mode in ("weave", "wobble"):
+                    zeta = (0.5 * np.exp(-v / 40) + 0.1 - 0.005 * r + 0.01 * k
+                            if mode == "weave" else -0.001 * v + 0.01 * k)
+                    # |s| from a frequency of 0.5-1.2 Hz (weave) or 6-8 Hz (wobble)
+                    w = 2 * np.pi * ((0.5 + 0.005 * v) if mode == "weave" else 6 + 0.015 * v)
+                    for sign in (1, -1):     # a complex pair, as read_modes gives it
+                        rows.append({"speed_kmh": v, "roll_deg": r, "mode": mode,
+                                     "damping_ratio": zeta, "real": -zeta * w,
+                                     "imag": sign * w * np.sqrt(1 - zeta**2)})
+        tables[vid] = rows
         names[vid] = name
     xs, zs = np.linspace(0.15, 0.8, 8), np.linspace(0.2, 0.65, 6)
     rows, parts = [], []
@@ -293,7 +302,26 @@ def _stability(_):
     return stf.stability_figure(tables, names, "grand_king", parts, rows), stf.FIGURE_ID
 
 
+def _dashboard_many(_):
+    """The dashboard of 30 vehicles (tests/test_report_many.py): one column of nine panels,
+    which drawn at 1.05 in a row was taller than the print box and printed at 4.3 pt."""
+    from lib.report import metric_charts
+
+    vehicles = [{"name": f"Machine {i + 1:02d}", "ids": (f"m{i:02d}", f"m{i:02d}-empty"),
+                 "approximate": (False, i % 7 == 0)} for i in range(30)]
+    # ranges of the real metrics: tenths of a g, and torque gradients of 0-8 N m/g (whose
+    # ticks crowd a flat panel)
+    scale = [1.0, 20.0, 1.0, 20.0, 1.0, 20.0, 1.0, 20.0, 1.0]
+    metrics = [{"title": f"metric {k} at R 10 m", "unit": "g",
+                "values": [(scale[k] * (0.01 * i), None if i % 5 == 0 else 0.38 * scale[k])
+                           for i in range(30)],
+                "intervals": [(0.0, 0.3 * scale[k])] * 30} for k in range(9)]
+    return metric_charts.dashboard_figure(vehicles, metrics, "Vehicle dashboard"), \
+        "fig-dashboard"
+
+
 FIGURES = {
+    "dashboard of 30 vehicles": _dashboard_many,
     "maps grand_king": _variant("grand_king", "maps"),
     "maps (markup name)": _variant("evil-empty", "maps"),
     "chart grand_king": _variant("grand_king", "chart"),

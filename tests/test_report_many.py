@@ -32,7 +32,28 @@ def many(tmp_path_factory):
     proc = snakemake(run, config="config/test/many.yaml", targets=["reports/report.html"],
                      timeout=1800)
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    (run / "snakemake-output.txt").write_text(proc.stdout + proc.stderr, encoding="utf-8")
     return run
+
+
+def test_the_30_vehicle_report_prints_nothing_unchecked_and_every_figure_is_legible(many):
+    """The checks of the default report (tests/test_default_report.py) on 30 vehicles: the
+    dashboard's 30 rows and the appendix's 56 figures are where crowding would show."""
+    import csv
+
+    import report_checks
+    from test_report_fixtures import make_plan
+
+    html = (many / "reports/report.html").read_text(encoding="utf-8")
+    output = (many / "snakemake-output.txt").read_text(encoding="utf-8")
+    assert report_checks.legibility_warnings(output) == []
+    assert report_checks.unchecked_text(html) == []
+    assert report_checks.repository_names(html) == []
+    with open(many / "results/tables/metrics.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    plan = make_plan(many / "results", many / "config/test/many.yaml")
+    checked, _, wrong = report_checks.dashboard_against_states(html, rows, plan)
+    assert checked >= N_VEHICLES and wrong == []
 
 
 def test_one_dashboard_compares_all_30_and_the_maps_move_to_an_appendix(many):

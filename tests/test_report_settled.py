@@ -50,9 +50,10 @@ def bank_row(item, quantity, thesis, ours, variant="gk-bank10"):
 
 def test_the_upper_ends_on_the_envelope_decide_the_roll_convention():
     rows = [bank_row("II", "roll_max", 24, 24), bank_row("III", "roll_max", 24, 23.8),
-            bank_row("I", "roll_max", 16, 23.0), bank_row("I", "roll_min", 1.5, -4),
+            bank_row("I", "roll_max", 16, 23.6), bank_row("I", "roll_min", 1.5, -4),
             bank_row("flat", "roll_max", 24, 24, variant="gk")]      # a flat road: not compared
     out = settled.bank_roll_conventions(rows, {"gk-bank10": 10.0, "gk": 0.0})
+    # region I reaches our envelope but not the thesis's (its tau0 line ends it there): left out
     assert len(out["rows"]) == 4 and out["n_envelope"] == 2
     assert out["settled"] and out["convention"] == "normal"
     assert out["envelope_gap_max"] == pytest.approx(0.2)
@@ -61,8 +62,9 @@ def test_the_upper_ends_on_the_envelope_decide_the_roll_convention():
     shifted = [bank_row(r["item"], r["quantity"], float(r["thesis"]) + 10, r["ours"])
                for r in rows[:4]]
     assert settled.bank_roll_conventions(shifted, {"gk-bank10": 10.0})["convention"] == "vertical"
-    # ends that disagree between themselves settle nothing
-    mixed = [bank_row("II", "roll_max", 24, 24), bank_row("III", "roll_max", 34, 24)]
+    # ends that disagree between themselves settle nothing (both on both envelopes, one nearer
+    # each convention)
+    mixed = [bank_row("II", "roll_max", 29.2, 24), bank_row("III", "roll_max", 28.8, 24)]
     out = settled.bank_roll_conventions(mixed, {"gk-bank10": 10.0})
     assert not out["settled"] and out["convention"] is None
 

@@ -1,7 +1,8 @@
 """The figure of the chapter "Stability" (issue 26), results/figures/stability/stability.png,
 saved through legibility.save (checked as printed on A4): the damping ratio of the weave and
 of the wobble against speed running straight, one panel each, every vehicle a colour; the
-turn vehicle's weave (solid) and wobble (dashed) at each roll; and, when the placement map is
+turn vehicle's weave (solid) and wobble (dashed) at each roll; below each, the same modes'
+root loci (the eigenvalue in the complex plane as the speed grows); and, when the map is
 run, the weave damping over the battery-placement envelope of each design space, its best
 position and the placement study's phi10 optimum marked."""
 
@@ -60,6 +61,45 @@ def speed_panels(axes, tables, names, turn_vehicle):
     return entries
 
 
+def _locus(rows, roll, mode):
+    """Real parts and frequencies (Hz) of one mode's upper root (imag >= 0) along speed."""
+    pts = sorted((r for r in rows if r["roll_deg"] == roll and r["mode"] == mode
+                  and r["real"] is not None and r["imag"] is not None and r["imag"] >= 0),
+                 key=lambda r: r["speed_kmh"])
+    return (np.array([r["real"] for r in pts]),
+            np.array([r["imag"] / (2 * np.pi) for r in pts]))
+
+
+def locus_panels(axes, tables, turn_vehicle):
+    """Root loci beside the damping panels: each mode's eigenvalue in the complex plane as the
+    speed grows (a dot at the top speed), the same colours as the row above."""
+    (weave, wobble, turn) = axes
+    for i, rows in enumerate(tables.values()):
+        colour = OKABE[i % len(OKABE)]
+        for ax, mode in ((weave, "weave"), (wobble, "wobble")):
+            re, hz = _locus(rows, 0.0, mode)
+            if re.size:
+                ax.plot(re, hz, color=colour, linewidth=1.0)
+                ax.plot(re[-1], hz[-1], marker="o", markersize=2.5, color=colour)
+    if turn_vehicle in tables:
+        rows = tables[turn_vehicle]
+        every = sr.rolls(rows)
+        for j, roll in enumerate(every):
+            colour = ROLL_COLOURS(0.85 * j / max(1, len(every) - 1))
+            for mode, style in (("weave", "-"), ("wobble", "--")):
+                re, hz = _locus(rows, roll, mode)
+                if re.size:
+                    turn.plot(re, hz, color=colour, linewidth=1.0, linestyle=style)
+                    turn.plot(re[-1], hz[-1], marker="o", markersize=2.5, color=colour)
+    else:
+        turn.set_axis_off()
+    for ax in axes:
+        ax.axvline(0.0, color="0.4", linewidth=0.8, zorder=0)
+        ax.set_xlabel("Re s (1/s)", fontsize=8)
+        ax.tick_params(labelsize=7)
+    weave.set_ylabel("Im s / 2π (Hz)", fontsize=8)
+
+
 def map_panel(ax, part_rows, optimum, best, label):
     xs = sorted({r["x_m"] for r in part_rows})
     zs = sorted({r["z_m"] for r in part_rows})
@@ -84,9 +124,9 @@ def map_panel(ax, part_rows, optimum, best, label):
 def stability_figure(tables, names, turn_vehicle, placement=(), map_rows=()):
     """tables: {vehicle: rows of read_modes}; placement: stability_report.placement_part."""
     width = legibility.fit_width_in(FIGURE_ID)
-    rows_n = 2 if placement else 1
-    # flat rows (9.6 cm printed with the maps): the rolls' key inside the turn panel, the
-    # vehicles' and the marks' in the cell beside the maps
+    rows_n = 3 if placement else 2
+    # flat rows (the damping ratios, the root loci, the maps): the rolls' key inside the turn
+    # panel, the vehicles' and the marks' in the cell beside the maps
     fig = plt.figure(figsize=(width, (1.65 if placement else 2.0) * rows_n + 0.1),
                      layout="constrained")
     fig.get_layout_engine().set(h_pad=0.02, hspace=0.02)
@@ -95,6 +135,8 @@ def stability_figure(tables, names, turn_vehicle, placement=(), map_rows=()):
     for ax in axes[1:]:
         ax.sharey(axes[0])
     entries = speed_panels(axes, tables, names, turn_vehicle)
+    loci = [fig.add_subplot(grid[1, j]) for j in range(3)]
+    locus_panels(loci, tables, turn_vehicle)
     handles, labels = axes[0].get_legend_handles_labels()
     if not placement:
         handles += [e[0] for e in entries]
@@ -106,7 +148,7 @@ def stability_figure(tables, names, turn_vehicle, placement=(), map_rows=()):
                        fontsize=6.5, labelspacing=0.2, borderpad=0.3, handlelength=1.5)
     maps, images = [], []
     for j, part in enumerate(placement[:2]):
-        ax = fig.add_subplot(grid[1, j])
+        ax = fig.add_subplot(grid[2, j])
         cells = [r for r in map_rows if r["space"] == part["space"]]
         images.append(map_panel(ax, cells, part["phi10_optimum"], part["best"],
                                 part["space"]))
@@ -118,7 +160,7 @@ def stability_figure(tables, names, turn_vehicle, placement=(), map_rows=()):
     bar = fig.colorbar(images[0], ax=maps, shrink=0.9)
     bar.set_label(f"weave ζ at {placement[0]['speed_kmh']:g} km/h", fontsize=8)
     bar.ax.tick_params(labelsize=7)
-    key = fig.add_subplot(grid[1, 2])
+    key = fig.add_subplot(grid[2, 2])
     key.set_axis_off()
     key.set_xticks([])      # no tick labels (the axis is off) for the legibility check
     key.set_yticks([])

@@ -11,6 +11,7 @@ from matplotlib.patches import Patch
 from matplotlib.ticker import FormatStrFormatter
 
 from . import data as rd
+from . import legibility
 from .legibility import fit_width_in
 from .style import OKABE, tex_safe
 
@@ -160,13 +161,21 @@ def dashboard_figure(vehicles: list[dict], metrics: list[dict], title: str):
     n = len(metrics)
     ncols = min(3 if len(vehicles) <= 8 else (2 if len(vehicles) <= 16 else 1), n)
     nrows = -(-n // ncols)
-    # names under the bottom row only (shared x), upright so neighbours never touch, in two
-    # lines (a bar pair is 0.37 in wide: room for two lines of 6.5 pt side by side)
-    names = [_two_lines(tex_safe(v["name"])) for v in vehicles]
+    width = fit_width_in("fig-dashboard")
+    # names under the bottom row only (shared x), upright so neighbours never touch; in two
+    # lines where a bar pair has room for two lines of 6.5 pt side by side (0.37 in with five
+    # vehicles a panel), else in one (30 vehicles in one column: 0.2 in a pair)
+    pair_pt = 72 * 0.9 * width / ncols / max(len(vehicles), 1)
+    two = pair_pt >= 2 * 6.5 * 1.3
+    names = [_two_lines(tex_safe(v["name"])) if two else tex_safe(v["name"])
+             for v in vehicles]
     longest = max((len(line) for nm in names for line in nm.split("\n")), default=8)
     label_room = 0.055 * longest + 0.1
-    fig, axes = plt.subplots(nrows, ncols, figsize=(fit_width_in("fig-dashboard"),
-                                                    1.05 * nrows + label_room + 0.5),
+    # never taller than the print box (legibility.LAYOUTS: 17.5 cm at savefig.dpi), or the
+    # page shrinks it with its text: many vehicles in one column get flatter panels
+    tallest = legibility.LAYOUTS["full"][1] * legibility.CSS_PX_PER_IN / legibility.save_dpi()
+    row = min(1.05, (tallest - label_room - 0.55) / nrows)
+    fig, axes = plt.subplots(nrows, ncols, figsize=(width, row * nrows + label_room + 0.5),
                              squeeze=False, sharex=True, layout="constrained")
     fig.get_layout_engine().set(h_pad=0.02, hspace=0.03)
     x = np.arange(len(vehicles))
@@ -200,7 +209,8 @@ def dashboard_figure(vehicles: list[dict], metrics: list[dict], title: str):
         ax.set_title(tex_safe(m["title"]), fontsize=7)
         ax.set_ylabel(tex_safe(m["unit"]), fontsize=6.5)
         ax.tick_params(axis="y", labelsize=6.5)
-        ax.locator_params(axis="y", nbins=4)
+        # a flat panel (many vehicles in one column) has room for three tick labels, not five
+        ax.locator_params(axis="y", nbins=4 if row >= 0.9 else 2)
         ax.yaxis.set_major_formatter(FormatStrFormatter("%.3g"))   # no offset text
         ax.set_xticks(x, names, rotation=90, fontsize=6.5, linespacing=1.0)
         ax.tick_params(axis="x", labelbottom=False)

@@ -83,13 +83,16 @@ def bank_roll_conventions(validation_rows, bank_of) -> dict:
                      "vertical_gap": vertical_gap,
                      "nearer": "normal" if normal_gap <= vertical_gap else "vertical"})
     n_normal = sum(r["nearer"] == "normal" for r in rows)
-    # the upper ends on the envelope (the map's largest roll, within a grid step): there no
-    # region boundary decides the end, only the convention and the envelope do
-    top = {}
+    # the upper ends on the envelope in both works (each table's largest roll, within a grid
+    # step; a shift of convention moves all of ours alike): there no region boundary decides
+    # the end, only the convention and the envelope do
+    top, top_thesis = {}, {}
     for r in rows:
         top[r["variant"]] = max(top.get(r["variant"], -math.inf), r["normal"])
+        top_thesis[r["variant"]] = max(top_thesis.get(r["variant"], -math.inf), r["thesis"])
     envelope = [r for r in rows if r["quantity"] == "roll_max"
-                and r["normal"] >= top[r["variant"]] - ENVELOPE_STEP_DEG]
+                and r["normal"] >= top[r["variant"]] - ENVELOPE_STEP_DEG
+                and r["thesis"] >= top_thesis[r["variant"]] - ENVELOPE_STEP_DEG]
     conventions = {r["nearer"] for r in envelope}
     one = conventions.pop() if len(conventions) == 1 else None
     return {"rows": rows, "n_normal": n_normal, "n_vertical": len(rows) - n_normal,
