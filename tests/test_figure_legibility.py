@@ -408,7 +408,7 @@ GRIDS = {
 
 @pytest.mark.parametrize("name", list(GRIDS))
 def test_a_full_difference_grid_is_legible(name, synthetic):
-    from lib.report import rv_plane, studyfigs
+    from lib.report import compare_grids, rv_plane, studyfigs
 
     results, plan = synthetic
     rv_plane.configure(plan)
@@ -416,10 +416,10 @@ def test_a_full_difference_grid_is_legible(name, synthetic):
     entry = studyfigs._differences(results, [("grand_king-p-x1.2", "grand_king")])[0]
     panels = [dict(entry, row=k // ncols, col=k % ncols, title=t)
               for k, t in enumerate(titles)]
-    fig = rv_plane.diff_grid_figure(panels, -(-len(panels) // ncols), ncols,
-                                    studyfigs.DIFF_COLUMNS[:nq],
-                                    "Kymco Grand King 125: change from the base, same (R_c, V)",
-                                    scale_set=scales.DEFAULT_SCALES)
+    fig = compare_grids.diff_grid_figure(
+        panels, -(-len(panels) // ncols), ncols, studyfigs.DIFF_COLUMNS[:nq],
+        "Kymco Grand King 125: change from the base, same (R_c, V)",
+        scale_set=scales.DEFAULT_SCALES)
     assert fig.get_figheight() <= legibility.LAYOUTS["full"][1] * 96 / 110 + 1e-9
     assert _problems(fig, legibility.layout_of("fig-perturb-diff")) == []
 

@@ -6,19 +6,17 @@ quantity) of results/tables/validation.csv, never by text."""
 from __future__ import annotations
 
 import base64
-import fnmatch
 from pathlib import Path
 
 import yaml
 
-from solver.io import read_json, read_table
+from solver.io import read_table
 from workflow.lib.report_plan import variant_figures
 
 from ..studylib import EFFECT_RULE
 from . import data as rd
 from . import inputs as ri
 from .metrics_table import metric_table_index
-from .validation import TOLERANCE
 
 # The thesis's verdict per region and line (Table 4-4, last column; 5-9 for I', I'').
 SUITABILITY = {"I": "suitable", "II": "acceptable", "III": "unsuitable",
@@ -317,140 +315,11 @@ class Context:
                 "rows": rows, "names": [n for _, n in rd.TORQUE_PARTS],
                 "radii": self.plan["torque_radii_m"]}
 
-    def cause(self, row: dict) -> dict:
-        """The explanation of one flagged validation row: the first cause in
-        reports/validation_notes.yaml one of whose selectors matches the row's structured
-        fields (shell-style globs per field), else the default."""
-        for c in self.notes.get("causes") or []:
-            for sel in c.get("match") or []:
-                if all(fnmatch.fnmatchcase(str(row.get(k) or ""), str(v))
-                       for k, v in sel.items()):
-                    return c
-        return self.notes.get("default") or {"cause": "Not explained", "text": "",
-                                             "open": "This disagreement is not explained."}
-
     def validation(self) -> dict:
-        rows = []
-        for r in self.validation_rows:
-            flag = r["verdict"] in ("over", "disagree", "missing")
-            row = dict(r, thesis_value=rd.num(r["thesis"]), ours_value=rd.num(r["ours"]),
-                       difference=rd.num(r["difference"]), relative=rd.num(r["relative"]),
-                       flag=flag, label=self.label(r["variant"]) if r["variant"] else "")
-            if flag:
-                c = self.cause(row)
-                row.update(cause=c["cause"], note=c["text"], open=c.get("open", ""))
-            rows.append(row)
-        groups: dict[str, dict] = {}
-        for r in rows:
-            if r["flag"]:
-                g = groups.setdefault(r["cause"], {"cause": r["cause"], "note": r["note"],
-                                                   "open": r["open"], "rows": [], "cases": {}})
-                g["rows"].append(r)
-                # one entry per published case (source, variant, item): its flagged
-                # quantities listed together, so a region's six range ends take one line
-                key = (r["source"], r["variant"], r["item"] or r["quantity"])
-                c = g["cases"].setdefault(key, {"source": r["source"], "label": r["label"],
-                                                "item": r["item"], "case": r["case"],
-                                                "quantities": [], "verdicts": []})
-                c["quantities"].append(r["quantity"])
-                if r["verdict"] not in c["verdicts"]:
-                    c["verdicts"].append(r["verdict"])
-        for g in groups.values():
-            g["cases"] = list(g["cases"].values())
-        counts = {s: sum(1 for r in rows if r["verdict"] == s)
-                  for s in ("ok", "over", "agree", "disagree", "missing")}
-        for unit in ("direction", "sign"):
-            counts[f"{unit}_agree"] = sum(1 for r in rows
-                                          if r["unit"] == unit and r["verdict"] == "agree")
-            counts[f"{unit}_n"] = sum(1 for r in rows if r["unit"] == unit
-                                      and r["verdict"] in ("agree", "disagree"))
-        options = []
-        for r in self.table("options"):
-            vid = r["variant"]
-            if vid not in self.plan["options"]:
-                continue
-            options.append(dict(self.effect(r, self.label(vid)), id=vid,
-                                vehicle=r.get("vehicle"), regions=self.regions(vid),
-                                geometry=r.get("geometry"), equations=r.get("equations")))
-        repro = []
-        for r in self.table("reproduction"):
-            a, b = rd.num(r.get("phi10_ours_deg")), rd.num(r.get("phi10_thesis_program_deg"))
-            repro.append({"label": self.label(r["variant"]), "phi10": a, "phi10_prog": b,
-                          "dphi10": b - a if a is not None and b is not None else None,
-                          "speed": rd.num(r.get("speed_ours_kmh")),
-                          "speed_prog": rd.num(r.get("speed_thesis_program_kmh"))})
-        meta = (read_json(self.tables["reproduction"].with_suffix(".meta.json"))
-                if "reproduction" in self.tables else {})
-        settled = self.settled()
-        from .settled import open_questions
+        """The validation chapter (lib/report/validation_context.py)."""
+        from . import validation_context
 
-        limits = self.table("limits")
-        return {"calibration": self.calibration(), "q_placement": self.q_placement(),
-                "rows": rows, "counts": counts, "n_flag": sum(r["flag"] for r in rows),
-                "tolerance": TOLERANCE, "explanations": list(groups.values()),
-                "repro": repro, "repro_n0": rd.num(meta.get("N0_thesis_program_N")),
-                "settled": settled, "settled_open": open_questions(settled),
-                "repro_check": (meta.get("calibration") or {}).get("speed_check") or {},
-                "options": options, "options_diff_img": self.study_figure("options_diff"),
-                "options_lines_img": self.study_figure("options_lines"),
-                "parity_img": self.study_figure("validation_parity"),
-                "matrix_img": self.study_figure("validation_matrix"),
-                "limits": limits, "limit_cols": list(limits[0].keys()) if limits else []}
-
-    def settled(self) -> dict:
-        """The three validation questions settled by computation (lib/report/settled.py)."""
-        from . import settled
-
-        base_of = {v["id"]: v["vehicle"] for v in self.manifest}
-        bank_of = {v["id"]: float(v.get("bank_deg") or 0.0) for v in self.manifest}
-        return {"lines": settled.program_line_directions(
-                    self.validation_rows, self.table("reproduction"), base_of,
-                    self.plan["line_radii_m"]),
-                "bank": settled.bank_roll_conventions(self.validation_rows, bank_of),
-                "upper": settled.upper_roll_ends(self.validation_rows)}
-
-    def calibration(self) -> dict | None:
-        """results/tables/calibration.csv: N0 under each printed calibration target and the
-        phi10 of every published variant under it (issue 15 item 2)."""
-        rows = self.table("calibration")
-        if not rows:
-            return None
-        targets = []
-        for r in rows:
-            t = (r["target_case"], r["target_source"], rd.num(r["target_phi10_deg"]),
-                 rd.num(r["N0_N"]))
-            if t not in targets:
-                targets.append(t)
-        variants: dict[str, dict] = {}
-        for r in rows:
-            v = variants.setdefault(r["variant"], {
-                "variant": r["variant"], "label": self.label(r["variant"]),
-                "thesis": rd.num(r["thesis_phi10_deg"]), "source": r["thesis_source"],
-                "thesis_alt": rd.num(r["thesis_phi10_alt_deg"]),
-                "alt_source": r["thesis_alt_source"], "phi10": []})
-            v["phi10"].append(rd.num(r["phi10_deg"]))
-        shifts = [rd.num(r["phi10_shift_deg"]) for r in rows
-                  if len(targets) > 1 and r["target_case"] == targets[1][0]
-                  and rd.num(r["phi10_shift_deg"]) is not None]
-        return {"targets": [{"case": c, "source": s, "phi10": p, "N0": n}
-                            for c, s, p, n in targets],
-                "variants": list(variants.values()),
-                "shift": [min(shifts), max(shifts)] if shifts else None}
-
-    def q_placement(self) -> list[dict]:
-        """results/tables/q_placement.csv: the GTR / Venox steering torque with Q on the axis
-        and at the tabled b_q (issue 15 item 3)."""
-        out = []
-        for r in self.table("q_placement"):
-            out.append({"vehicle": r["vehicle"], "label": self.label(r["vehicle"]),
-                        "offset_mm": rd.num(r["q_axis_offset_mm"]), "corner": r["corner"],
-                        "valid": r.get("valid") == "True",
-                        **{k: rd.num(r.get(k)) for k in (
-                            "tau_default_q_axis_Nm", "tau_default_q_tabled_Nm",
-                            "tau_program_q_axis_Nm", "tau_program_q_tabled_Nm",
-                            "q_effect_default_Nm", "q_effect_program_Nm", "gap_Nm",
-                            "q_share_of_gap")}})
-        return out
+        return validation_context.chapter(self)
 
     def model(self) -> dict:
         from solver.studies.design_metrics import FAMILIES

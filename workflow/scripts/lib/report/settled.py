@@ -140,27 +140,30 @@ def upper_roll_ends(validation_rows, sources=("Table 4-4", "Table 4-6")) -> dict
             "n_boundary": sum(r["kind"] == "boundary" for r in rows)}
 
 
+def _unexplained(part: dict) -> tuple[list[dict], str]:
+    """The rows a rule leaves unexplained and the first four named for a sentence."""
+    left = [r for r in part["rows"] if not r["explained"]]
+    cases = ", ".join(f"{r['source']} {r['item']}" for r in left[:4])
+    return left, cases + (" and more" if len(left) > 4 else "")
+
+
 def open_questions(settled: dict) -> list[str]:
     """What the three computations leave open, each with what would settle it."""
     out = []
-    lines = settled["lines"]
-    left = [r for r in lines["rows"] if not r["explained"]]
+    left, cases = _unexplained(settled["lines"])
     if left:
-        cases = ", ".join(f"{r['source']} {r['item']}" for r in left[:4])
-        out.append(f"{len(left)} of {len(lines['rows'])} line directions that disagree with the "
-                   f"thesis do not take the thesis's direction under the thesis's program either "
-                   f"({cases}{' and more' if len(left) > 4 else ''}); the thesis's line speeds at "
-                   f"fixed radii (its tables give only ranges) would show whether they differ "
-                   f"by more than the fractions of a km/h these lines move.")
+        out.append(f"{len(left)} of {len(settled['lines']['rows'])} line directions that "
+                   f"disagree with the thesis do not take the thesis's direction under the "
+                   f"thesis's program either ({cases}); the thesis's line speeds at fixed radii "
+                   f"(its tables give only ranges) would show whether they differ by more than "
+                   f"the fractions of a km/h these lines move.")
     bank = settled["bank"]
     if bank["rows"] and not bank["settled"]:
         out.append("The upper roll ends on the envelope of the banked-road table point to "
                    "neither roll convention; the thesis's definition of roll on a banked road "
                    "would settle it.")
-    upper = settled["upper"]
-    left = [r for r in upper["rows"] if not r["explained"]]
+    left, cases = _unexplained(settled["upper"])
     if left:
-        cases = ", ".join(f"{r['source']} {r['item']}" for r in left[:4])
         out.append(f"{len(left)} upper roll ends of the flat-road region tables differ by more "
                    f"than their envelopes do ({cases}); the thesis's states along its region "
                    f"boundaries would settle them.")

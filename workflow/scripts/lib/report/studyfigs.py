@@ -11,8 +11,8 @@ import numpy as np
 
 from solver.io import read_table
 
+from . import compare_grids, legibility, metric_charts, rv_plane, scales, validation_charts
 from . import data as rd
-from . import legibility, metric_charts, rv_plane, scales, validation_charts
 from .metrics_table import metric_table_index
 
 # The differences each comparison study shows; each is drawn on the report's one colour range
@@ -74,7 +74,7 @@ def perturb_diff(results, plan, spec, tables):
     cols = DIFF_COLUMNS[:1]   # Δτ: the 1/ξ changes are in the tornado and tables
     panels = [dict(m, **e) for m, e in zip(meta, entries, strict=True)]
     base = plan["perturbations"][0]["base"]
-    return rv_plane.diff_grid_figure(
+    return compare_grids.diff_grid_figure(
         panels, -(-len(panels) // ncols), ncols, cols,
         f"{_label(plan, base)}: steering-torque change from the base, same (R_c, V)",
         width=rv_plane.FULL_IN, scale_set=plan.get("scales"))
@@ -90,7 +90,7 @@ def perturb_lines(results, plan, spec, tables):
     # five a row, as the differences (at least a parameter's factors a row)
     ncols = max(5, max(len(e["variants"]) for e in plan["perturbations"]))
     ncols = min(ncols, len(panels))
-    return rv_plane.lines_grid_figure(panels, ncols, "Characteristic lines, scaled against "
+    return compare_grids.lines_grid_figure(panels, ncols, "Characteristic lines, scaled against "
                                       "the base (black)", width=rv_plane.FULL_IN)
 
 
@@ -108,7 +108,7 @@ def diff(results, plan, spec, tables):
     panels = [dict(e, row=i // ncols, col=i % ncols,
                    title=f"{_short(plan, v)}, {_dphi10_text(results, v, plan['bases'][v])}")
               for i, (v, e) in enumerate(zip(ids, entries, strict=True))]
-    return rv_plane.diff_grid_figure(
+    return compare_grids.diff_grid_figure(
         panels, -(-len(ids) // ncols), ncols, cols,
         f"Change from {_label(plan, plan['bases'][ids[0]])} at the same (R_c, V)",
         width=rv_plane.FULL_IN, scale_set=plan.get("scales"))
@@ -127,7 +127,7 @@ def overlay(results, plan, spec, tables):
     ids = _study_ids(plan, spec)
     panels = [{"title": _short(plan, v), "base": rd.load_lines(results, plan["bases"][v]),
                "variant": rd.load_lines(results, v)} for v in ids]
-    return rv_plane.lines_grid_figure(panels, min(2, len(ids)),
+    return compare_grids.lines_grid_figure(panels, min(2, len(ids)),
                                       f"Characteristic lines against "
                                       f"{_label(plan, plan['bases'][ids[0]])} (black)")
 
