@@ -75,6 +75,23 @@ def test_a_cut_off_title_is_flagged():
     assert any("is cut off" in p for p in problems), problems
 
 
+def test_the_tick_labels_of_an_axes_switched_off_are_not_drawn():
+    """An axes that only holds a legend (set_axis_off) keeps Tick objects whose labels are
+    never drawn: they must not count as cut off or overlapping."""
+    # the legend cell of a constrained grid: laid out without its (undrawn) tick labels, which
+    # would reach beyond the figure's edge (the old check: "'1.0' is cut off")
+    fig = plt.figure(figsize=(6.0, 3.0), layout="constrained")
+    grid = fig.add_gridspec(1, 3)
+    ax, key = fig.add_subplot(grid[0, 0]), fig.add_subplot(grid[0, 2])
+    ax.plot([0, 1], [0, 1], label="Kymco Grand King 125")
+    key.set_axis_off()
+    key.legend(*ax.get_legend_handles_labels(), loc="center")
+    assert _problems(fig) == []
+    fig, (ax, key) = plt.subplots(1, 2, figsize=(6.0, 3.0))
+    key.set_xticks([0.2, 0.21], ["region I", "region II"])    # drawn: they overlap
+    assert any("overlap" in p for p in _problems(fig))
+
+
 def test_a_clean_figure_passes():
     """The negative tests above are not flagging everything: a plain chart has no problem."""
     fig, ax = plt.subplots(figsize=(6.0, 3.0), layout="constrained")

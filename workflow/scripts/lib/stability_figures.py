@@ -162,8 +162,6 @@ def stability_figure(tables, names, turn_vehicle, placement=(), map_rows=()):
     bar.ax.tick_params(labelsize=7)
     key = fig.add_subplot(grid[2, 2])
     key.set_axis_off()
-    key.set_xticks([])      # no tick labels (the axis is off) for the legibility check
-    key.set_yticks([])
     marks = [plt.Line2D([], [], marker="*", color=OKABE[5], markeredgecolor="k",
                         markersize=9, linestyle="none"),
              plt.Line2D([], [], marker="D", color=OKABE[1], markeredgecolor="k",

@@ -120,6 +120,8 @@ def _drawn_tick_labels(fig) -> tuple[set[int], set[int]]:
         for axis in ax._axis_map.values():
             for tick in [*axis.majorTicks, *axis.minorTicks]:
                 every.update((id(tick.label1), id(tick.label2)))
+            if not ax.axison or not axis.get_visible():
+                continue                        # set_axis_off(): no tick label is drawn
             for tick in axis._update_ticks():   # the ticks within the view interval
                 drawn.update(id(t) for t in (tick.label1, tick.label2) if t.get_visible())
     return every, drawn
