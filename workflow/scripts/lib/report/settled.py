@@ -155,8 +155,7 @@ def open_questions(settled: dict) -> list[str]:
         out.append(f"{len(left)} of {len(settled['lines']['rows'])} line directions that "
                    f"disagree with the thesis do not take the thesis's direction under the "
                    f"thesis's program either ({cases}); the thesis's line speeds at fixed radii "
-                   f"(its tables give only ranges) would show whether they differ by more than "
-                   f"the fractions of a km/h these lines move.")
+                   f"(its tables give only the ranges of its regions) would settle them.")
     bank = settled["bank"]
     if bank["rows"] and not bank["settled"]:
         out.append("The upper roll ends on the envelope of the banked-road table point to "
