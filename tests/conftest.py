@@ -9,6 +9,7 @@ import fcntl
 import importlib.util
 import io
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -124,6 +125,13 @@ def snakemake(workdir: Path, *args: str, config: str | None = TINY, targets=TARG
         cmd += ["--replace-workflow-config", "--configfile", config]
     return subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=timeout,
                           **kwargs)
+
+
+def job_counts(proc: subprocess.CompletedProcess) -> dict[str, str]:
+    """{rule: count} of the job table Snakemake prints for a run or a dry run (-n)."""
+    jobs = dict(re.findall(r"^(\w+)\s+(\d+)$", proc.stdout + proc.stderr, flags=re.M))
+    jobs.pop("total", None)
+    return jobs
 
 
 def solver_cli(*args: str) -> subprocess.CompletedProcess:

@@ -4,13 +4,12 @@ targets by the plain solver), and a small end-to-end run of the advisor rules on
 (slow): outputs, byte-identical rerun, and a target edit that reruns no Pareto front."""
 
 import copy
-import re
 from pathlib import Path
 
 import numpy as np
 import pytest
 import yaml
-from conftest import TINY, make_workdir, plan_error, snakemake
+from conftest import TINY, job_counts, make_workdir, plan_error, snakemake
 from lib import advisor_front, advisor_report, advisor_run
 
 from solver.io import read_json, read_table
@@ -225,11 +224,6 @@ RUN_FILES = ["results/advisor/tiny.csv", "results/advisor/tiny.yaml",
              "results/advisor/tiny.json", "results/figures/advisor/tiny_front.png"]
 
 
-def jobs_of(proc):
-    jobs = dict(re.findall(r"^(\w+)\s+(\d+)$", proc.stdout, flags=re.M))
-    jobs.pop("total", None)
-    return jobs
-
 
 @pytest.mark.slow
 def test_the_advisor_rules_end_to_end(tmp_path):
@@ -267,7 +261,7 @@ def test_the_advisor_rules_end_to_end(tmp_path):
     config.write_text(yaml.safe_dump(tiny, sort_keys=False))
     proc = snakemake(wd, "-n", targets=RUN_FILES)
     assert proc.returncode == 0, proc.stdout + proc.stderr
-    assert jobs_of(proc) == {"advisor_run": "1", "advisor_front": "1",
+    assert job_counts(proc) == {"advisor_run": "1", "advisor_front": "1",
                              "advisor_front_figure": "1"}
 
 

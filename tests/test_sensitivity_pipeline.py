@@ -3,12 +3,11 @@ result, and editing the sample size reruns only the Sobol' jobs, the outputs no 
 run)."""
 
 import copy
-import re
 from pathlib import Path
 
 import pytest
 import yaml
-from conftest import TINY, make_workdir, snakemake
+from conftest import TINY, job_counts, make_workdir, snakemake
 from lib import sensitivity_chunk, sensitivity_design, sensitivity_estimate
 
 from solver.base.errors import InputError
@@ -128,9 +127,7 @@ SENS_TARGETS = ["results/sensitivity/indices.csv", "results/sensitivity/morris.c
 def dry_run_jobs(wd):
     proc = snakemake(wd, "-n", targets=SENS_TARGETS)
     assert proc.returncode == 0, proc.stdout + proc.stderr
-    jobs = dict(re.findall(r"^(\w+)\s+(\d+)$", proc.stdout, flags=re.M))
-    jobs.pop("total", None)
-    return jobs
+    return job_counts(proc)
 
 
 @pytest.mark.slow

@@ -5,13 +5,12 @@ chapter computes from a CSV, the figure's legibility, and a small end-to-end run
 the tiny config (slow): outputs, byte-identical rerun, a vehicle file's edit reruns only its job."""
 
 import copy
-import re
 from pathlib import Path
 
 import numpy as np
 import pytest
 import yaml
-from conftest import TINY, make_workdir, plan_error, snakemake, solver_cli
+from conftest import TINY, job_counts, make_workdir, plan_error, snakemake, solver_cli
 from lib import stability_modes, stability_placement, stability_report
 
 from solver.base.errors import InputError
@@ -221,11 +220,6 @@ FILES = ["results/stability/grand_king.csv", "results/stability/gtr.csv",
          "results/figures/stability/stability.png"]
 
 
-def jobs_of(proc):
-    jobs = dict(re.findall(r"^(\w+)\s+(\d+)$", proc.stdout + proc.stderr, re.M))
-    jobs.pop("total", None)
-    return jobs
-
 
 @pytest.mark.slow
 def test_the_stability_rules_end_to_end(tmp_path):
@@ -257,4 +251,4 @@ def test_the_stability_rules_end_to_end(tmp_path):
     vehicle.write_text(text + "\n# edited\n")
     proc = snakemake(wd, "-n", targets=FILES)
     assert proc.returncode == 0, proc.stdout + proc.stderr
-    assert jobs_of(proc) == {"stability_modes": "1", "stability_figure": "1"}
+    assert job_counts(proc) == {"stability_modes": "1", "stability_figure": "1"}
